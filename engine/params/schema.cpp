@@ -108,6 +108,15 @@ std::vector<ParameterSpec> builtin_parameters() {
       bool_key("SPH", "time_dependent_alpha", false,
                "classic scheme: Morris & Monaghan (1997) time-dependent alpha"),
       bool_key("SPH", "conductivity", true, "entropy (thermal energy) dissipation"),
+      string_key("SPH", "thermal_equation", "energy_consistent",
+                 "SPHS: entropy = dA/dt from dissipation only (as published; total energy "
+                 "conserved to truncation error only: -9% in the 2D Sedov blast); "
+                 "energy_consistent = plus the term that makes the OSPH force conserve total "
+                 "energy (physics.md 4.1, docs/physics-decisions.md 11.4)")
+          .one_of({"entropy", "energy_consistent"}),
+      bool_key("SPH", "density_self_correction", true,
+               "SPHS: subtract eps m W(0,H) from the density, eps making a cubic lattice exact "
+               "(removes HOCT4's 0.75-3.3% density bias)"),
       bool_key("SPH", "mass_dissipation", true,
                "SPHS multimass dissipation (Read & Hayfield 2012 eq. 36)"),
       real_key("SPH", "acceleration_criterion", 0, "",

@@ -688,7 +688,7 @@ class Engine final : public Simulation {
   void kick2_cell(int t) {
     for_active(t, [&](std::size_t i) {
       const double dt = 0.5 * double(ti_end_[i] - p_->ti_begin()[i]) * time_base_;
-      kick<Dim>(scheme_, *p_, i, dt);
+      kick<Dim>(scheme_, *p_, i, dt, KickHalf::closing);
     });
   }
 
@@ -801,7 +801,7 @@ class Engine final : public Simulation {
         p.ti_begin()[i] = ti_current_;
         p.wakeup()[i] = 0;
         ti_end_[i] = ti_current_ + step_of_bin(bin);
-        kick<Dim>(scheme_, p, i, 0.5 * double(step_of_bin(bin)) * time_base_);
+        kick<Dim>(scheme_, p, i, 0.5 * double(step_of_bin(bin)) * time_base_, KickHalf::opening);
       } else if (lim && cell_limiter_[static_cast<std::size_t>(t)] &&
                  limited_bin_[i] > p.time_bin()[i]) {
         wake_up(p, i, limited_bin_[i]);

@@ -78,7 +78,9 @@ SchemeChoice scheme_choice(const Parameters& p, int dimension) {
   c.sphs.noise = p.get_double("SPH", "alpha_noise");
   c.sphs.decay = p.get_double("SPH", "alpha_decay");
   c.sphs.entropy_dissipation = p.get_bool("SPH", "conductivity");
+  c.sphs.energy_consistent = p.get_string("SPH", "thermal_equation") == "energy_consistent";
   c.sphs.mass_dissipation = p.get_bool("SPH", "mass_dissipation");
+  c.sphs.density_self_correction = p.get_bool("SPH", "density_self_correction");
   if (!find_kernel(c.kernel))
     throw InputError(p.message("SPH", "kernel", "unknown kernel (one of " + kernel_names() + ")"));
   return c;
@@ -109,6 +111,7 @@ RunSetup make_run_setup(const Parameters& p, const RunOptions& o) {
   const int dim = run_dimension(p);
   s.choice = scheme_choice(p, dim);
   s.neighbours = target_neighbours(p, s.choice);
+  s.choice.sphs.neighbours = s.neighbours;
   const FieldSet fields = scheme_fields(s.choice);
 
   if (!p.scene().empty()) {

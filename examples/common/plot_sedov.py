@@ -2,8 +2,8 @@
 """Sedov-Taylor blast (sedov_2d / sedov_3d): radial profiles of density, radial
 velocity and pressure of the last snapshot against the similarity solution
 (physics.md 10.2, Sedov 1959; integrated here independently with RK4).
-Prints the shock-radius error (measured = radius of the peak of the binned
-density profile) relative to R = xi0 (E t^2/rho0)^(1/(nu+2)), the total-energy
+Prints the shock-radius error (measured = where the binned radial velocity
+falls through half its post-shock value) relative to R = xi0 (E t^2/rho0)^(1/(nu+2)), the total-energy
 error, and the L1 of the binned density profile."""
 import os
 import sys
@@ -37,7 +37,18 @@ rho, P = snap["Density"], snap["Pressure"]
 fine = np.linspace(0, 0.5 * L, 2000)
 rho_f, v_f, P_f, R = sa.sedov_solution(fine, t, nu, gamma, E, rho0, P0)
 centres, rho_bin = sa.binned_mean(r, rho, 0, 0.5 * L, 60)
-R_measured = centres[np.argmax(rho_bin)]
+# Shock radius: the outermost radius where the binned radial velocity falls through
+# half the post-shock value v_s = 2/(gamma+1) * 2R/((nu+2)t): v = 0 ahead of the shock,
+# so a symmetric smoothing of the jump keeps its half-height at the shock (the
+# density peak lags by ~H/2 and flattens at HOCT4's large H).
+v_half = 0.5 * 2 / (gamma + 1) * 2 * R / ((nu + 2) * t)
+v_centres, v_bin = sa.binned_mean(r, vr, 0, 0.5 * L, 100)
+R_measured = 0.0
+for b in range(len(v_centres) - 1, 0, -1):
+    if v_bin[b - 1] >= v_half > v_bin[b]:
+        f0, f1 = v_bin[b - 1], v_bin[b]
+        R_measured = v_centres[b - 1] + (v_centres[b] - v_centres[b - 1]) * (f0 - v_half) / (f0 - f1)
+        break
 m = snap["Masses"]
 v2 = np.sum(snap["Velocities"] ** 2, axis=1)
 energy = np.sum(m * (0.5 * v2 + snap["InternalEnergy"]))

@@ -13,7 +13,7 @@ EoS:
   gamma: 1.6666666666666667
 TimeIntegration:
   time_end: 0.08
-  dt_max: 1e-3
+  dt_max: 2.5e-4   # the blast's first steps need it for 1% energy (1e-3: 1.2%)
 Snapshots:
   basename: sedov_2d
   subdir: output

@@ -216,7 +216,8 @@ class SmallBox {
   // One KDK step of length dt for every particle (kick dt/2, drift dt, loops,
   // kick dt/2); positions are wrapped in a periodic box.
   void kick_drift_kick(double dt) {
-    for (std::size_t i = 0; i < p_.size(); ++i) kick<Dim>(scheme_, p_, i, 0.5 * dt);
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      kick<Dim>(scheme_, p_, i, 0.5 * dt, KickHalf::opening);
     for (std::size_t i = 0; i < p_.size(); ++i) {
       drift<Dim>(scheme_, p_, i, dt);
       if (box_.periodic)
@@ -224,7 +225,8 @@ class SmallBox {
           p_.at(Field::position, i, d) = box_.wrap(p_.at(Field::position, i, d), d);
     }
     step();
-    for (std::size_t i = 0; i < p_.size(); ++i) kick<Dim>(scheme_, p_, i, 0.5 * dt);
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      kick<Dim>(scheme_, p_, i, 0.5 * dt, KickHalf::closing);
   }
 
   // ---- settings ------------------------------------------------------------------

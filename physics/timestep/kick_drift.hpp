@@ -5,8 +5,16 @@
 // only by kicks); velocity and entropy are the values predicted to the drift
 // time, which the neighbour loops read.
 //
-//   kick(dt):   v_full += a dt,  A_full += dA/dt dt;  v = v_full, A = A_full
-//               (after a kick the predicted values equal the full ones).
+//   kick(dt):   v_full += a dt,  A_full += dA/dt dt
+//               closing kick (kick2, end of a step): v = v_full, A = A_full, because
+//               v_full is then the synchronised velocity at the particle's time;
+//               opening kick (kick1): the predicted v, A are left alone. After it
+//               v_full is the half-step velocity v_(n+1/2) = v_n + a_n dt/2, and a
+//               prediction started from it would run ahead by a_n dt/2: the
+//               neighbour loops at the end of the step would see v_n + 1.5 a_n dt and
+//               A_n + 1.5 dA/dt dt instead of v_n + a_n dt, A_n + dA/dt dt (GADGET-2
+//               and SWIFT predict from the synchronised values; SWIFT resets the
+//               predicted values in kick2 only).
 //   drift(dt):  x += v_full dt                      (positions move with the full velocity)
 //               v += a dt,  A += dA/dt dt           (prediction for inactive neighbours)
 //               H *= exp((dH/dt / H) dt)            (SWIFT's exponential form: H stays > 0)
@@ -38,17 +46,20 @@ inline double acceleration_norm(const ParticleData& p, std::size_t i) {
   return std::sqrt(s);
 }
 
+// Which half of the KDK step a kick is (see the header comment).
+enum class KickHalf { opening, closing };
+
 template <int Dim>
-inline void kick_core(ParticleData& p, std::size_t i, double dt) {
+inline void kick_core(ParticleData& p, std::size_t i, double dt, KickHalf half) {
   for (int d = 0; d < Dim; ++d) {
     double& v_full = p.at(Field::velocity_full, i, d);
     v_full += p.at(Field::acceleration, i, d) * dt;
-    p.at(Field::velocity, i, d) = v_full;
+    if (half == KickHalf::closing) p.at(Field::velocity, i, d) = v_full;
   }
   double& A_full = p.at(Field::entropy_full, i);
   const double dA = p.at(Field::entropy_rate, i) * dt;
   A_full = dA < -0.5 * A_full ? 0.5 * A_full : A_full + dA;
-  p.at(Field::entropy, i) = A_full;
+  if (half == KickHalf::closing) p.at(Field::entropy, i) = A_full;
 }
 
 template <int Dim>
@@ -76,8 +87,8 @@ inline void initialise_kick_state(ParticleData& p, std::size_t i) {
 
 // The whole step with the scheme's extra fields: scheme.kick_extra / drift_extra.
 template <int Dim, class Scheme>
-inline void kick(const Scheme& scheme, ParticleData& p, std::size_t i, double dt) {
-  kick_core<Dim>(p, i, dt);
+inline void kick(const Scheme& scheme, ParticleData& p, std::size_t i, double dt, KickHalf half) {
+  kick_core<Dim>(p, i, dt, half);
   scheme.kick_extra(p, i, dt);
 }
 template <int Dim, class Scheme>

@@ -108,9 +108,13 @@ TEST(KickDrift, LeapfrogOfAConstantAcceleration) {
   const double dt = 0.1;
   double t = 0.0;
   for (int step = 0; step < 10; ++step) {
-    kick_core<1>(p, 0, 0.5 * dt);
+    kick_core<1>(p, 0, 0.5 * dt, KickHalf::opening);
     drift_core<1>(p, 0, dt);
-    kick_core<1>(p, 0, 0.5 * dt);
+    // The prediction at the end of the step is v_n + a dt, A_n + dA/dt dt, i.e.
+    // the synchronised values (not the half-step velocity pushed by a full dt).
+    EXPECT_NEAR(p.at(Field::velocity, 0, 0), 0.5 - 2.0 * (t + dt), 1e-13);
+    EXPECT_NEAR(p.at(Field::entropy, 0), 2.0 + 0.25 * (t + dt), 1e-13);
+    kick_core<1>(p, 0, 0.5 * dt, KickHalf::closing);
     t += dt;
   }
   EXPECT_NEAR(p.at(Field::position, 0, 0), 1.0 + 0.5 * t - 1.0 * t * t, 1e-13);
@@ -128,7 +132,7 @@ TEST(KickDrift, EntropyFloor) {
   p.at(Field::entropy, 0) = 1.0;
   initialise_kick_state<3>(p, 0);
   p.at(Field::entropy_rate, 0) = -100.0;
-  kick_core<3>(p, 0, 0.1);  // would give -9: halved instead
+  kick_core<3>(p, 0, 0.1, KickHalf::closing);  // would give -9: halved instead
   EXPECT_DOUBLE_EQ(p.at(Field::entropy_full, 0), 0.5);
   EXPECT_DOUBLE_EQ(p.at(Field::entropy, 0), 0.5);
 }

@@ -148,22 +148,32 @@ void check_sedov(const Options& o) {
   const so::SedovSolution sedov(s.dimension, gamma);
   std::vector<double> r, vr;
   radial(s, 0.5 * L, r, vr);
-  const auto& rho = s.field("Density");
-  // Shock radius: the peak of the binned density profile.
+  // Shock radius: the outermost radius where the binned radial velocity falls
+  // through half the post-shock value v_s = 2/(gamma+1) dR/dt, dR/dt = 2R/((nu+2)t).
+  // Ahead of the shock v = 0, so smoothing the jump with a symmetric kernel keeps its
+  // half-height at the shock; behind it v falls only linearly, so this holds to first
+  // order in H/R. The density peak instead lags by ~H/2 and, with HOCT4's large H,
+  // flattens into a bump (24^3 in 3D: R/H = 1.7).
+  const double R = sedov.shock_radius(E, rho0, s.time);
+  const double v_half = 0.5 * 2.0 / (gamma + 1.0) * 2.0 * R / ((s.dimension + 2.0) * s.time);
   const int bins = 100;
+  const double width = 0.5 * L / bins;
   std::vector<double> sum(bins, 0.0), count(bins, 0.0);
   for (std::size_t i = 0; i < s.count; ++i) {
-    const int b = static_cast<int>(r[i] / (0.5 * L) * bins);
+    const int b = static_cast<int>(r[i] / width);
     if (b < bins) {
-      sum[b] += rho[i];
+      sum[b] += vr[i];
       count[b] += 1.0;
     }
   }
-  int peak = 0;
-  for (int b = 0; b < bins; ++b)
-    if (count[b] > 0 && sum[b] / count[b] > sum[peak] / std::max(count[peak], 1.0)) peak = b;
-  const double R_measured = (peak + 0.5) * 0.5 * L / bins;
-  const double R = sedov.shock_radius(E, rho0, s.time);
+  auto mean = [&](int b) { return count[b] > 0 ? sum[b] / count[b] : 0.0; };
+  double R_measured = 0.0;
+  for (int b = bins - 1; b > 0; --b)
+    if (count[b] > 0 && count[b - 1] > 0 && mean(b - 1) >= v_half && mean(b) < v_half) {
+      const double x0 = (b - 0.5) * width, f0 = mean(b - 1), f1 = mean(b);
+      R_measured = x0 + width * (f0 - v_half) / (f0 - f1);
+      break;
+    }
   // Total energy against E + the ambient thermal energy.
   const auto& m = s.field("Masses");
   const auto& u = s.field("InternalEnergy");

@@ -33,6 +33,7 @@
 #include "hydro/common/weighted_density.hpp"
 #include "hydro/loops.hpp"
 #include "kernels/kernel.hpp"
+#include "kernels/lattice_bias.hpp"
 #include "particles/particle_data.hpp"
 #include "timestep/timestep.hpp"
 
@@ -70,6 +71,17 @@ struct SphsParameters {
   bool viscosity = true;            // 6.4
   bool entropy_dissipation = true;  // 6.5
   bool mass_dissipation = true;     // 6.6 (acts only between particles of unequal mass)
+  // Add to dA/dt the difference between the heating the OSPH force implies and the
+  // adiabatic compression of the standard density (physics.md 4.1 consistency note):
+  // total energy is then conserved by the pair sums, entropy only to truncation error.
+  // false = the paper's entropy equation (decision 11.4).
+  bool energy_consistent = true;
+  // Subtract eps m_i W(0, H_i) from the standard density, eps making a cubic lattice
+  // exact for this kernel, dimension and neighbour number (kernels/lattice_bias.hpp):
+  // removes HOCT4's 0.75-3.3% density bias. `neighbours` must be the engine's N_H
+  // (0, the default outside the engine: no correction).
+  bool density_self_correction = false;
+  double neighbours = 0.0;
   MassDissipationFrame mass_dissipation_frame = MassDissipationFrame::pair_mean;
   // OSPH weighted density (3.4) instead of the standard one (decision 11.1).
   bool weighted_density = false;
@@ -90,9 +102,16 @@ class SphsScheme {
   using Fit = hydro::QuadraticFit<Dim>;
 
   SphsScheme(const SphsParameters& params, const EquationOfState& eos)
-      : params_(params), eos_(eos), inv_gamma_(hydro::weighted_density_exponent(eos)) {}
+      : params_(params),
+        eos_(eos),
+        inv_gamma_(hydro::weighted_density_exponent(eos)),
+        self_correction_(params.density_self_correction && !params.weighted_density &&
+                                 params.neighbours > 0.0
+                             ? lattice_self_correction<Dim, K>(params.neighbours)
+                             : 0.0) {}
 
   const SphsParameters& parameters() const { return params_; }
+  double self_correction() const { return self_correction_; }
   const EquationOfState& eos() const { return eos_; }
 
   FieldSet fields() const {
@@ -102,6 +121,7 @@ class SphsScheme {
            Field::gradient_rhs, Field::viscosity_alpha, Field::viscosity_alpha_local});
     if (params_.mass_dissipation) f.add(Field::mass_rate);
     if (params_.weighted_density) f.add(Field::pressure_weighted_sum);
+    if (params_.energy_consistent) f.add({Field::density_dh, Field::grad_h_factor});
     return f;
   }
   View view(ParticleData& p) const { return hydro::make_hydro_view(p); }
@@ -109,9 +129,13 @@ class SphsScheme {
   // ---- density loop -------------------------------------------------------
   using Standard = hydro::DensityPair<Dim, K, false, false, false>;
   using Weighted = hydro::DensityPair<Dim, K, false, true, false>;
+  // energy_consistent needs d rho/dH for the density's rate of change (3.3).
+  using StandardGradH = hydro::DensityPair<Dim, K, false, false, true>;
   void reset(DensityLoop, ParticleData& p, std::size_t i) const {
     if (params_.weighted_density)
       Weighted::reset(p, i);
+    else if (params_.energy_consistent)
+      StandardGradH::reset(p, i);
     else
       Standard::reset(p, i);
   }
@@ -120,21 +144,40 @@ class SphsScheme {
                 hydro::DensitySums& s) const {
     if (params_.weighted_density)
       Weighted::interact(v, i, j, g, inv_gamma_, s);
+    else if (params_.energy_consistent)
+      StandardGradH::interact(v, i, j, g, inv_gamma_, s);
     else
       Standard::interact(v, i, j, g, inv_gamma_, s);
   }
   void add(DensityLoop, View& v, std::size_t i, const hydro::DensitySums& s) const {
     if (params_.weighted_density)
       Weighted::add(v, i, s);
+    else if (params_.energy_consistent)
+      StandardGradH::add(v, i, s);
     else
       Standard::add(v, i, s);
+  }
+  static double H_of(const ParticleData& p, std::size_t i) {
+    return p.at(Field::smoothing_length, i);
   }
   void finish(DensityLoop, ParticleData& p, std::size_t i) const {
     const double A = p.at(Field::entropy, i);
     double rho = p.at(Field::density, i);
     if (params_.weighted_density)
       rho = hydro::weighted_density(rho, p.at(Field::pressure_weighted_sum, i), A, eos_);
+    if (self_correction_ != 0.0) {
+      // rho - eps m W(0, H); its H derivative gains + eps m nu W(0, H)/H (W0 ~ H^-nu).
+      const double H = H_of(p, i);
+      const double self = self_correction_ * p.at(Field::mass, i) * kernel_W0<Dim, K>(H);
+      rho -= self;
+      if (params_.energy_consistent) p.at(Field::density_dh, i) += Dim * self / H;
+    }
     p.at(Field::density, i) = rho;
+    if (params_.energy_consistent && !params_.weighted_density) {
+      // f = 1/Omega (3.3): at fixed neighbour number d rho_i/dt = f_i sum_j m_j v_ij . grad W.
+      const double term = rho > 0.0 ? H_of(p, i) * p.at(Field::density_dh, i) / (Dim * rho) : 0.0;
+      p.at(Field::grad_h_factor, i) = term > -0.9999 ? 1.0 / (1.0 + term) : 1.0;
+    }
     const double P = eos_.pressure_from_entropy(rho, A);
     p.at(Field::pressure, i) = P;
     p.at(Field::sound_speed, i) = rho > 0.0 ? eos_.sound_speed(rho, P) : 0.0;
@@ -233,8 +276,8 @@ class SphsScheme {
     const double inv_r = 1.0 / r;
     const double Hi = v.H[i], Hj = v.H[j];
     // K_ij = r_hat . grad_i Wbar_ij = (dW/dr(H_i) + dW/dr(H_j))/2 < 0, symmetric (3.5, 6.5).
-    const double K_ij = 0.5 * ((r < Hi ? kernel_dW_dr<Dim, K>(r, Hi) : 0.0) +
-                               (r < Hj ? kernel_dW_dr<Dim, K>(r, Hj) : 0.0));
+    const double dWi = r < Hi ? kernel_dW_dr<Dim, K>(r, Hi) : 0.0;
+    const double K_ij = 0.5 * (dWi + (r < Hj ? kernel_dW_dr<Dim, K>(r, Hj) : 0.0));
     double vij[3] = {0.0, 0.0, 0.0};
     double w = 0.0, v2 = 0.0;
     for (int d = 0; d < Dim; ++d) {
@@ -259,6 +302,13 @@ class SphsScheme {
     for (int d = 0; d < Dim; ++d) s.a[d] -= coeff * g.dx[d];
     // Viscous heating in energy-consistent form (6.4, [derived]): (gamma-1)/2 * ...
     double rate = 0.5 * gm1 * mj * pi_ij * K_ij * w;
+    if (params_.energy_consistent) {
+      // (gamma-1) [du_i/dt of the OSPH force - (P_i/rho_i^2) d rho_i/dt]: the force
+      // does the work sum_j m_j P_i/(rho_i rho_j) v_ij . grad_i Wbar_ij on i (physics.md
+      // 4.1, the energy-consistent companion), while constant A heats i by
+      // (P_i/rho_i^2) sum_j m_j v_ij . grad_i W(H_i) (the standard density's rate, 3.1).
+      rate += gm1 * mj * (Pi / rhoi) * (K_ij / rhoj - v.f_gradh[i] * dWi / rhoi) * w;
+    }
 
     // Conservative dissipation (6.5, 6.6): D_ij = alpha_ij v^p L_ij K_ij / rho_ij.
     const double vp = std::max(ci + cj - params_.beta * w, 0.0);  // v^p_sig,ij (6.5)
@@ -334,6 +384,7 @@ class SphsScheme {
   SphsParameters params_;
   EquationOfState eos_;
   double inv_gamma_;
+  double self_correction_;  // eps of lattice_self_correction (0 = off)
 };
 
 }  // namespace sphs
