@@ -4,6 +4,7 @@ add_executable(sphs_scheme_tests
   test_scheme_contract.cpp
   test_density_lattice.cpp
   test_conservation.cpp
+  test_energy_consistency.cpp
   test_gradient_switch.cpp
   test_galilean.cpp
   test_gresho_e0.cpp

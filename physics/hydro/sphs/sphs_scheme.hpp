@@ -80,7 +80,7 @@ struct SphsParameters {
   // exact for this kernel, dimension and neighbour number (kernels/lattice_bias.hpp):
   // removes HOCT4's 0.75-3.3% density bias. `neighbours` must be the engine's N_H
   // (0, the default outside the engine: no correction).
-  bool density_self_correction = false;
+  bool density_self_correction = true;
   double neighbours = 0.0;
   MassDissipationFrame mass_dissipation_frame = MassDissipationFrame::pair_mean;
   // OSPH weighted density (3.4) instead of the standard one (decision 11.1).

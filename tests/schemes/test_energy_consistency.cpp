@@ -1,0 +1,94 @@
+// The SPHS energy-consistent thermal equation (SPH:thermal_equation, decision
+// 11.4; physics.md 4.1): with it, the pressure force and the entropy rate
+// together conserve total energy pair by pair. Without dissipation,
+//   dE/dt = sum_i m_i [v_i . a_i + rho_i^(gamma-1)/(gamma-1) dA_i/dt
+//                      + (P_i/rho_i^2) d rho_i/dt],
+// where the last term is the adiabatic heating of constant A as the standard
+// density changes, d rho_i/dt = f_i sum_j m_j v_ij . grad_i W(r_ij, H_i)
+// (f = 1/Omega, physics.md 3.3), summed here independently by brute force.
+// The paper's entropy equation (`energy_consistent = false`) must leave a
+// visible residual on the same particles, or the test would prove nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "scheme_fixtures.hpp"
+
+namespace sphs {
+namespace {
+
+template <int Dim, class K>
+double energy_rate(bool energy_consistent, int n) {
+  SphsParameters params;
+  params.viscosity = false;
+  params.entropy_dissipation = false;
+  params.mass_dissipation = false;
+  params.energy_consistent = energy_consistent;
+  const SphsScheme<Dim, K> scheme(params, test::gas());
+  test::SchemeBox box{Dim, 1.0, true};
+  ParticleData p = box.lattice(scheme.fields(), n, 1.0, 0.3, 21);
+  // Strong entropy contrasts make the pressure vary within a kernel (where the
+  // OSPH force and constant A disagree); unequal masses are allowed.
+  test::randomise_state(p, Dim, 1.0, 0.8, 1.0, 0.3, 22);
+  const double NH = K::template recommended_neighbours<Dim>();
+  test::set_uniform_support(p, Dim, NH, box.number_density(p.size()));
+  test::CellDriver<Dim> driver(box, p);
+  driver.step(scheme, NH);
+
+  const double gamma = scheme.eos().gamma;
+  const std::size_t N = p.size();
+  double E = 0.0, Eabs = 0.0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const double Hi = p.at(Field::smoothing_length, i);
+    double rho_rate = 0.0, rho_dh = 0.0;
+    for (std::size_t j = 0; j < N; ++j) {
+      double dx[3] = {0, 0, 0}, r2 = 0.0, w = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        dx[d] = p.at(Field::position, i, d) - p.at(Field::position, j, d);
+        dx[d] -= box.L * std::round(dx[d] / box.L);  // nearest image (H < L/2)
+        r2 += dx[d] * dx[d];
+      }
+      if (r2 >= Hi * Hi) continue;
+      const double r = std::sqrt(r2);
+      rho_dh += p.at(Field::mass, j) * kernel_values<Dim, K>(r, 1.0 / Hi).dW_dH;
+      if (r2 == 0.0) continue;
+      for (int d = 0; d < Dim; ++d)
+        w += (p.at(Field::velocity, i, d) - p.at(Field::velocity, j, d)) * dx[d] / r;
+      rho_rate += p.at(Field::mass, j) * kernel_dW_dr<Dim, K>(r, Hi) * w;
+    }
+    const double m = p.at(Field::mass, i), rho = p.at(Field::density, i);
+    rho_rate /= 1.0 + Hi * rho_dh / (Dim * rho);  // f = 1/Omega (3.3)
+    double va = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      va += p.at(Field::velocity, i, d) * p.at(Field::acceleration, i, d);
+    const double terms[3] = {
+        m * va, m * std::pow(rho, gamma - 1.0) / (gamma - 1.0) * p.at(Field::entropy_rate, i),
+        m * p.at(Field::pressure, i) / (rho * rho) * rho_rate};
+    for (double t : terms) {
+      E += t;
+      Eabs += std::fabs(t);
+    }
+  }
+  return std::fabs(E) / Eabs;
+}
+
+template <int Dim, class K>
+void check(int n) {
+  const double consistent = energy_rate<Dim, K>(true, n);
+  const double paper = energy_rate<Dim, K>(false, n);
+  std::printf("%dD %-8s |dE/dt| / sum |terms|: energy_consistent %.2e, entropy (paper) %.2e\n",
+              Dim, std::string(K::name).c_str(), consistent, paper);
+  EXPECT_LT(consistent, 1e-12);  // rounding of sums of ~N_H terms per particle
+  EXPECT_GT(paper, 1e-4);        // the residual the term removes
+}
+
+TEST(EnergyConsistency, OneD) { check<1, Hoct4Kernel>(120); }
+TEST(EnergyConsistency, TwoD) {
+  check<2, Hoct4Kernel>(24);
+  check<2, CubicKernel>(24);
+}
+TEST(EnergyConsistency, ThreeD) { check<3, Hoct4Kernel>(12); }
+
+}  // namespace
+}  // namespace sphs
