@@ -1,7 +1,8 @@
 // The `sphs` executable: command-line parsing (CLI11) and dispatch to the
 // sub-commands of engine/runner/commands.hpp (conventions.md "Command line").
 // Exit status: 0 success, 1 an error of input or of the run (one line on
-// stderr: "sphs: error: <message>"), 2 a malformed command line.
+// stderr: "sphs: error: <message>"), 2 a malformed command line, 3 a run
+// stopped by SIGINT/SIGTERM after writing a checkpoint (sphs::exit_checkpointed).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -72,6 +73,7 @@ int dispatch(CLI::App& app, CLI::App* run, CLI::App* check, CLI::App* ic, Comman
     throw CLI::RequiredError("params (or --list-parameters)");
   const sphs::Parameters params = sphs::Parameters::load(cl.params_file, cl.overrides);
   if (cl.steps >= 0) cl.options.max_steps = cl.steps;
+  cl.options.overrides = cl.overrides;
   if (run->parsed()) return sphs::command_run(params, cl.options);
   if (check->parsed()) return sphs::command_check(params, cl.options);
   return sphs::command_ic(params, cl.output_file);

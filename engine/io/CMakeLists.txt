@@ -6,6 +6,7 @@ add_library(sphs_io STATIC
   ic_reader.cpp
   ic_validate.cpp
   smoothing_length_guess.cpp
+  restart_file.cpp
   safe_file.cpp
   snapshot_times.cpp
   snapshot_writer.cpp

@@ -197,6 +197,13 @@ int initial_conditions_dimension(const std::filesystem::path& path) {
   return header_dimension(r, header.get());
 }
 
+std::size_t initial_conditions_particle_count(const std::filesystem::path& path) {
+  IcReader r(path);
+  r.open();
+  const H5Handle header = r.open_group("Header");
+  return gas_count(r, header.get());
+}
+
 InitialConditions read_initial_conditions(const std::filesystem::path& path, const Box& expected,
                                           const FieldSet& fields) {
   IcReader r(path);

@@ -37,6 +37,8 @@ InitialConditions read_initial_conditions(const std::filesystem::path& path, con
 // Header/Dimension of an IC file (3 when absent), for runs that take the
 // dimension from the file (InitialConditions:dimension = 0). Throws InputError.
 int initial_conditions_dimension(const std::filesystem::path& path);
+// Gas particle count from the header alone (restarts check it against the checkpoint).
+std::size_t initial_conditions_particle_count(const std::filesystem::path& path);
 
 // Checks before step 0, in this order, each failure an InputError naming
 // ic.source, the particle id and the dataset name: NaN/Inf in any field,

@@ -165,10 +165,16 @@ std::vector<ParameterSpec> builtin_parameters() {
                  "CSV file of per-task timings (as --profile); empty = none"),
 
       // --- Restarts -----------------------------------------------------------------
-      bool_key("Restarts", "enable", false, "write restart dumps"),
-      string_key("Restarts", "subdir", "restart", "restart folder"),
-      real_key("Restarts", "delta_hours", 1.0, "hours", "wall-clock interval between dumps")
+      bool_key("Restarts", "enable", false,
+               "write checkpoints every delta_hours of wall-clock time and when the run stops "
+               "at --steps / TimeIntegration:max_steps (SIGINT/SIGTERM write one in any case)"),
+      string_key("Restarts", "subdir", "restart",
+                 "checkpoint folder (continue with sphs run PARAMS --restart FOLDER)"),
+      real_key("Restarts", "delta_hours", 1.0, "hours", "wall-clock interval between checkpoints")
           .greater_than(0),
+      string_key("Restarts", "basename", "sphs",
+                 "checkpoint file <subdir>/<basename>.rst; the one before is kept as "
+                 "<basename>.rst.prev"),
   };
 }
 

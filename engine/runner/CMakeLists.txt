@@ -38,13 +38,13 @@ endforeach()
 configure_file(engine_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/instances/engine_table.cpp @ONLY)
 list(APPEND _sphs_instances ${CMAKE_CURRENT_BINARY_DIR}/instances/engine_table.cpp)
 
-add_library(sphs_engine_instances STATIC factory.cpp ${_sphs_instances})
+add_library(sphs_engine_instances STATIC factory.cpp particle_state.cpp ${_sphs_instances})
 target_include_directories(sphs_engine_instances PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sphs_engine_instances PUBLIC sphs_engine_core sphs_space sphs_tasks sphs_physics)
 
 # The commands (command_run / command_check / command_ic of commands.hpp).
 if(TARGET sphs_params AND TARGET sphs_io AND TARGET sphs_log AND TARGET sphs_scene)
-  add_library(sphs_runner STATIC commands.cpp run_setup.cpp)
+  add_library(sphs_runner STATIC checkpoint.cpp commands.cpp run_setup.cpp stop_signal.cpp)
   target_link_libraries(sphs_runner PUBLIC sphs_engine_instances sphs_params sphs_io sphs_log
                         sphs_scene sphs_units)
 endif()

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "io/initial_conditions.hpp"
+#include "io/restart_file.hpp"
 #include "io/safe_file.hpp"
 #include "io/snapshot.hpp"
 #include "log/logging.hpp"
@@ -22,8 +24,10 @@
 #include "log/step_log.hpp"
 #include "log/version.hpp"
 #include "params/parameters.hpp"
+#include "runner/checkpoint.hpp"
 #include "runner/run_setup.hpp"
 #include "runner/simulation.hpp"
+#include "runner/stop_signal.hpp"
 #include "runner/task_types.hpp"
 #include "scheduler.hpp"
 #include "space/space.hpp"
@@ -180,48 +184,110 @@ void write_used_parameters(const std::filesystem::path& path, const std::string&
   file.commit();
 }
 
+// Statistics:file_name of a restarted run continues the file of the run: the
+// lines written after the checkpoint (by the interrupted run, which went on)
+// are dropped, so the file is the one an uninterrupted run would have written.
+void continue_statistics_file(const CheckpointInfo& ck, const std::string& file) {
+  std::error_code ec;
+  if (ck.statistics_file != file || !std::filesystem::exists(file, ec)) return;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (!ec && size >= ck.statistics_bytes) {
+    std::filesystem::resize_file(file, ck.statistics_bytes, ec);
+    if (ec)
+      throw RunError(file + ": cannot drop the lines after the checkpoint (" + ec.message() + ")");
+  } else {
+    spdlog::warn("{} is shorter than at the checkpoint; appending to it", file);
+  }
+}
+
+// How to continue a stopped run: the same command line with --restart.
+std::string resume_command(const Parameters& params, const RunOptions& options,
+                           const std::filesystem::path& restart_dir) {
+  std::string text = "sphs run " + params.file().string();
+  for (const std::string& o : options.overrides) text += " -P " + o;
+  return text + " --restart " + restart_dir.string();
+}
+
 }  // namespace
 
 int command_run(const Parameters& params, const RunOptions& options) {
-  if (!options.restart_dir.empty())
-    throw InputError("--restart " + options.restart_dir +
-                     ": restarting is not implemented yet (restart files come with a later issue)");
-  RunSetup s = make_run_setup(params, options);
+  setup_logging();  // before the first message (a restart may warn while reading its checkpoint)
+  const bool restarting = !options.restart_dir.empty();
+  const bool restarts_on = params.get_bool("Restarts", "enable");
+  const std::filesystem::path restart_dir = params.get_string("Restarts", "subdir");
+  const std::string restart_base = params.get_string("Restarts", "basename");
+  const std::filesystem::path restart_file = io::restart_file_path(restart_dir, restart_base);
+
+  // A restart reads and checks the whole checkpoint, and restores the engine,
+  // before any output is touched: a bad or mismatched file leaves no trace.
+  RunSetup s;
+  CheckpointInfo ck;
+  std::vector<std::string> changed;
+  std::unique_ptr<Simulation> sim;
+  std::string checkpoint_source;
+  if (restarting) {
+    Checkpoint checkpoint(find_checkpoint(options.restart_dir, restart_base));
+    ck = checkpoint.info();
+    checkpoint_source = checkpoint.source();
+    // The dimension a run takes from its IC file is the checkpoint's (the ICs are not read).
+    const bool dimension_given =
+        !params.scene().empty() || params.get_int("InitialConditions", "dimension") > 0;
+    s = make_restart_setup(params, options, dimension_given ? run_dimension(params) : ck.dimension,
+                           ck.time_begin, ck.box);
+    changed = check_checkpoint_matches(ck, checkpoint_source, params, s.choice);
+    sim = make_simulation(s.choice, ParticleData(), ck.box, s.settings);
+    checkpoint.restore(*sim);
+  } else {
+    s = make_run_setup(params, options);
+  }
   const UnitSystem units = UnitSystem::from_parameters(params);
-  if (params.get_bool("Restarts", "enable"))
-    spdlog::warn("Restarts:enable is set but restart dumps are not implemented yet; continuing");
 
   const bool snapshots_on = params.get_bool("Snapshots", "enable");
   const std::filesystem::path subdir = params.get_string("Snapshots", "subdir");
+  const std::string stats_name = params.get_string("Statistics", "file_name");
   // Every output location is checked before anything is written, so a bad one
   // costs the user one message and leaves no partial output behind.
   check_output_location(params, "Snapshots", "subdir", subdir / "used_parameters.yml");
-  check_output_location(params, "Statistics", "file_name",
-                        params.get_string("Statistics", "file_name"));
+  check_output_location(params, "Statistics", "file_name", stats_name);
   if (!s.profile_file.empty())
     check_output_location(params, "Scheduler", "profile", s.profile_file);
+  if (restarts_on) check_output_location(params, "Restarts", "subdir", restart_file);
   std::error_code ec;
   std::filesystem::create_directories(subdir, ec);
   if (ec)
     throw InputError(
         params.message("Snapshots", "subdir",
                        "cannot create the folder " + subdir.string() + " (" + ec.message() + ")"));
-  write_used_parameters(subdir / "used_parameters.yml", params.used_parameters_yaml());
+  if (!restarting) {
+    write_used_parameters(subdir / "used_parameters.yml", params.used_parameters_yaml());
+  } else if (!changed.empty()) {
+    // used_parameters.yml stays that of the run's start; the changes get a file of their own.
+    const auto file = subdir / ("used_parameters.step" + std::to_string(ck.step) + ".yml");
+    write_used_parameters(file, params.used_parameters_yaml());
+    for (const std::string& c : changed) spdlog::info("restart: {}", c);
+    spdlog::info("restart: the parameters in force are in {}", file.string());
+  }
+  if (restarting) continue_statistics_file(ck, stats_name);
 
-  const std::size_t n = s.ic.gas.size();
-  auto sim = make_simulation(s.choice, std::move(s.ic.gas), s.ic.box, s.settings);
-  s.ic.gas = ParticleData();
+  const std::size_t n = restarting ? sim->particles().size() : s.ic.gas.size();
+  if (!restarting) {
+    sim = make_simulation(s.choice, std::move(s.ic.gas), s.ic.box, s.settings);
+    s.ic.gas = ParticleData();
+  }
   std::unique_ptr<TaskProfile> profile;
   if (!s.profile_file.empty()) {
     profile = std::make_unique<TaskProfile>();
-    std::filesystem::remove(s.profile_file, ec);
+    // A restart continues the profile of the run (its step numbers go on).
+    if (!restarting) std::filesystem::remove(s.profile_file, ec);
     sim->set_profile(profile.get());
     std::filesystem::path graph = s.profile_file;
     graph.replace_filename(graph.stem().string() + "_graph.csv");
     sim->set_graph_dump(graph.string());
   }
 
-  sim->start(s.ic.entropy_flag);
+  // From here on SIGINT/SIGTERM end the run with a checkpoint (at the first step boundary).
+  const StopSignals signals;
+  if (!restarting) sim->start(s.ic.entropy_flag);
   print_banner([&] {
     RunSetup view;
     view.choice = s.choice;
@@ -230,6 +296,8 @@ int command_run(const Parameters& params, const RunOptions& options) {
     view.ic.gas = ParticleData(n, FieldSet{});
     return plan_lines(view, sim->space().task_cells().size(), sim->threads());
   }());
+  if (restarting)
+    spdlog::info("continuing from {} at step {}, t = {}", checkpoint_source, ck.step, ck.time);
   const TaskNames names = engine_tasks::names();
   auto flush_profile = [&] {
     if (profile) profile->append_csv(s.profile_file, names);
@@ -244,7 +312,11 @@ int command_run(const Parameters& params, const RunOptions& options) {
                                 params.get_doubles("Snapshots", "output_list"));
   std::size_t next_snap = 0;
   while (next_snap < snap_times.size() && snap_times[next_snap] < tl.time_begin) ++next_snap;
-  int snap_number = 0;
+  int snap_number = restarting ? ck.snapshot_number : 0;
+  // A checkpoint is written after the outputs due before its next step: they are not repeated.
+  if (restarting)
+    while (next_snap < snap_times.size() && snap_times[next_snap] <= sim->next_time() * (1 + 1e-14))
+      ++next_snap;
   const std::string basename = params.get_string("Snapshots", "basename");
   auto write_snap = [&](double t) {
     ParticleData state = sim->synchronised_state(t);
@@ -269,8 +341,8 @@ int command_run(const Parameters& params, const RunOptions& options) {
   };
 
   const double stats_dt = params.get_double("Statistics", "delta_time");
-  StatisticsFile stats(params.get_string("Statistics", "file_name"), units);
-  double next_stats = tl.time_begin;
+  StatisticsFile stats(stats_name, units, restarting);
+  double next_stats = restarting ? ck.next_statistics : tl.time_begin;
   auto write_stats = [&](double t) {
     sim->drift_all_to(t);
     const ParticleData& gas = sim->particles();
@@ -280,25 +352,76 @@ int command_run(const Parameters& params, const RunOptions& options) {
     stats.write(t, compute_statistics(gas, centre, u.data()));
   };
 
+  const double checkpoint_seconds = params.get_double("Restarts", "delta_hours") * 3600.0;
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  auto checkpoint = [&] {
+    CheckpointInfo info;
+    info.code_version = version();
+    info.git_revision = git_revision();
+    info.dimension = s.choice.dimension;
+    info.scheme = s.choice.scheme;
+    info.kernel = s.choice.kernel;
+    info.particles = sim->particles().size();
+    info.step = sim->steps_done();
+    info.time = sim->time();
+    info.time_begin = tl.time_begin;
+    info.box = sim->box();
+    info.parameters = params.used_parameters();
+    info.snapshot_number = snap_number;
+    info.next_statistics = next_stats;
+    info.statistics_file = stats_name;
+    std::error_code size_ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(stats.file(), size_ec);
+    info.statistics_bytes = size_ec ? 0 : bytes;
+    io::ensure_writable_folder(restart_dir);
+    const std::uint64_t written = write_checkpoint(restart_file, info, *sim);
+    spdlog::info("checkpoint at step {}, t = {} -> {} ({:.3g} MB)", info.step, info.time,
+                 restart_file.string(), double(written) * 1e-6);
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
+
   StepLog log(tl.time_begin, tl.time_end);
   log.header();
+  // After a restart the outputs due at the checkpoint's time were written before it.
+  bool outputs_done = restarting;
   for (;;) {
     const double horizon = sim->finished() ? sim->time() : sim->next_time();
-    while (next_snap < snap_times.size() && snap_times[next_snap] <= horizon * (1 + 1e-14)) {
-      write_snap(std::max(snap_times[next_snap], sim->time()));
-      ++next_snap;
-    }
-    if (stats_dt > 0.0) {
-      while (next_stats <= horizon * (1 + 1e-14) && next_stats <= tl.time_end * (1 + 1e-14)) {
-        write_stats(std::max(next_stats, sim->time()));
-        next_stats =
-            tl.time_begin + stats_dt * std::round((next_stats - tl.time_begin) / stats_dt + 1.0);
+    if (!outputs_done) {
+      while (next_snap < snap_times.size() && snap_times[next_snap] <= horizon * (1 + 1e-14)) {
+        write_snap(std::max(snap_times[next_snap], sim->time()));
+        ++next_snap;
       }
-    } else {
-      write_stats(sim->time());
+      if (stats_dt > 0.0) {
+        while (next_stats <= horizon * (1 + 1e-14) && next_stats <= tl.time_end * (1 + 1e-14)) {
+          write_stats(std::max(next_stats, sim->time()));
+          next_stats =
+              tl.time_begin + stats_dt * std::round((next_stats - tl.time_begin) / stats_dt + 1.0);
+        }
+      } else {
+        write_stats(sim->time());
+      }
     }
+    outputs_done = false;
     if (sim->finished()) break;
-    if (s.max_steps >= 0 && sim->steps_done() >= s.max_steps) break;
+    // Checkpoints are taken here, between the outputs of a time and the next
+    // step, so that a restart continues with exactly that step.
+    if (const int signal = StopSignals::received()) {
+      log.finish();
+      // Also with Restarts:enable false: stopping a run should not lose it.
+      checkpoint();
+      spdlog::info("{} received: checkpoint written to {}; resume with: {}",
+                   StopSignals::name(signal), restart_dir.string(),
+                   resume_command(params, options, restart_dir));
+      return exit_checkpointed;
+    }
+    if (s.max_steps >= 0 && sim->steps_done() >= s.max_steps) {
+      if (restarts_on) checkpoint();
+      break;
+    }
+    if (restarts_on &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint).count() >=
+            checkpoint_seconds)
+      checkpoint();
     const StepReport r = sim->step();
     StepInfo info;
     info.step = r.step;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sphs {
 
@@ -18,7 +19,13 @@ struct RunOptions {
   std::optional<long long> max_steps;  // --steps N: stop after N steps
   std::string profile_file;            // --profile FILE.csv (empty: Scheduler:profile or none)
   std::string restart_dir;             // --restart DIR (empty: fresh start)
+  std::vector<std::string> overrides;  // the -P values (for the resume command printed on a stop)
 };
+
+// Exit status of `sphs run` stopped by SIGINT or SIGTERM after writing a
+// checkpoint: not 0, so that a batch script does not take the run as finished,
+// and not 1 (an error): the run can be continued with --restart.
+inline constexpr int exit_checkpointed = 3;
 
 // sphs run: the simulation from parameters to the last snapshot.
 int command_run(const Parameters& params, const RunOptions& options);

@@ -59,6 +59,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -66,9 +67,11 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/state_archive.hpp"
 #include "hydro/gather.hpp"
 #include "hydro/loops.hpp"
 #include "hydro/scheme_concept.hpp"
+#include "runner/particle_state.hpp"
 #include "runner/simulation.hpp"
 #include "runner/task_types.hpp"
 #include "scheduler.hpp"
@@ -237,6 +240,55 @@ class Engine final : public Simulation {
   std::size_t rebuild_count() const override { return rebuilds_; }
   integertime_t ti_current() const override { return ti_current_; }
   const std::vector<integertime_t>& ti_end() const override { return ti_end_; }
+
+  // Between steps every other member is either derived from the settings, or
+  // scratch that a step writes before reading (new_bin_ .. neighbour bins, the
+  // activation flags, ghost and H scratch), or timing (stats_).
+  void save_state(StateWriter& out) const override {
+    if (!started_) throw std::logic_error("Engine::save_state before start");
+    out.tag("engine");
+    out.value(settings_.time.time_begin);
+    out.value(time_base_);
+    out.value(ti_current_);
+    out.value(steps_);
+    out.value<std::uint64_t>(rebuilds_);
+    save_particles(out, parts_);
+    out.vector(ti_end_);
+    space_.save_state(out);
+  }
+
+  void restore_state(StateReader& in) override {
+    if (started_) throw std::logic_error("Engine::restore_state after start");
+    in.expect_tag("engine");
+    // Bitwise equal: the integer time line maps to the same physical times.
+    if (in.value<double>() != settings_.time.time_begin || in.value<double>() != time_base_)
+      in.fail("the checkpoint's time line differs (TimeIntegration:time_begin or dt_max)");
+    ti_current_ = in.value<integertime_t>();
+    steps_ = in.value<long long>();
+    rebuilds_ = static_cast<std::size_t>(in.value<std::uint64_t>());
+    restore_particles(in, parts_, scheme_.fields());
+    ti_end_ = in.vector<integertime_t>(parts_.size());
+    space_.restore_state(in, parts_.size());
+    // A shorter time_end is fine as long as no particle's current step outlasts it.
+    integertime_t latest = ti_current_;
+    for (integertime_t t : ti_end_) latest = std::max(latest, t);
+    if (ti_current_ >= ti_end_run_ || latest > ti_end_run_) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "TimeIntegration:time_end = %.10g ends before the current steps of the "
+                    "checkpoint's particles (t = %.10g); give a later time_end",
+                    settings_.time.time_end, time_of(latest));
+      in.fail(text);
+    }
+    const std::size_t n = parts_.size();
+    new_bin_.assign(n, 0);
+    limited_bin_.assign(n, 0);
+    neighbour_bin_.assign(n, -1);
+    neighbour_active_bin_.assign(n, -1);
+    p_ = &parts_;
+    build_graph();
+    started_ = true;
+  }
 
   const Scheme& scheme() const { return scheme_; }
 

@@ -12,7 +12,6 @@
 
 namespace sphs {
 
-namespace {
 // InitialConditions:file_name, relative to the parameter file's folder.
 std::filesystem::path ic_file_path(const Parameters& p) {
   const std::string file = p.get_string("InitialConditions", "file_name");
@@ -23,7 +22,6 @@ std::filesystem::path ic_file_path(const Parameters& p) {
   if (path.is_relative()) path = p.file().parent_path() / path;
   return path;
 }
-}  // namespace
 
 int run_dimension(const Parameters& params) {
   if (!params.scene().empty()) return static_cast<int>(params.get_int("Scene", "dimension"));
@@ -104,6 +102,45 @@ int resolve_threads(const Parameters& p, const RunOptions& o) {
   return 0;
 }
 
+namespace {
+
+// Engine settings, threads, profile and step limit; s.ic.time must be set
+// (TimeIntegration:time_begin defaults to it).
+void fill_settings(RunSetup& s, const Parameters& p, const RunOptions& o) {
+  EngineSettings& e = s.settings;
+  e.space.cell_split_size = static_cast<int>(p.get_int("Scheduler", "cell_split_size"));
+  e.smoothing.neighbours = s.neighbours;
+  e.smoothing.tolerance = p.get_double("SPH", "h_tolerance");
+  e.smoothing.h_min = p.get_double("SPH", "h_min");
+  const double h_max = p.get_double("SPH", "h_max");
+  e.smoothing.h_max = h_max > 0.0 ? h_max : std::numeric_limits<double>::infinity();
+  e.smoothing.max_iterations = static_cast<int>(p.get_int("SPH", "max_ghost_iterations"));
+  const char* T = "TimeIntegration";
+  e.time.time_begin = p.is_set(T, "time_begin") ? p.get_double(T, "time_begin") : s.ic.time;
+  e.time.time_end = p.get_double(T, "time_end");
+  e.time.dt_min = p.get_double(T, "dt_min");
+  e.time.dt_max = p.get_double(T, "dt_max");
+  e.time.limiter = p.get_bool(T, "limiter");
+  e.time.acceleration_criterion = p.get_double("SPH", "acceleration_criterion");
+  e.time.limiter_factor = static_cast<double>(p.get_int(T, "limiter_factor"));
+  if (!(e.time.time_end > e.time.time_begin))
+    throw InputError(p.message(T, "time_end", "must be later than time_begin"));
+  if (!(e.time.dt_min <= e.time.dt_max))
+    throw InputError(p.message(T, "dt_min", "must not exceed TimeIntegration:dt_max"));
+  if ((e.time.time_end - e.time.time_begin) / e.time.dt_max > 4.0e6)
+    throw InputError(
+        p.message(T, "dt_max", "is too small for the run length (at most 4e6 steps of dt_max)"));
+  e.threads = resolve_threads(p, o);
+
+  s.profile_file = !o.profile_file.empty() ? o.profile_file : p.get_string("Scheduler", "profile");
+  if (o.max_steps)
+    s.max_steps = *o.max_steps;
+  else if (p.get_int(T, "max_steps") > 0)
+    s.max_steps = p.get_int(T, "max_steps");
+}
+
+}  // namespace
+
 RunSetup make_run_setup(const Parameters& p, const RunOptions& o) {
   RunSetup s;
   const int dim = run_dimension(p);
@@ -136,36 +173,21 @@ RunSetup make_run_setup(const Parameters& p, const RunOptions& o) {
     for (std::size_t i = 0; i < s.ic.gas.size(); ++i) s.ic.gas.at(Field::viscosity_alpha, i) = a;
   }
 
-  EngineSettings& e = s.settings;
-  e.space.cell_split_size = static_cast<int>(p.get_int("Scheduler", "cell_split_size"));
-  e.smoothing.neighbours = s.neighbours;
-  e.smoothing.tolerance = p.get_double("SPH", "h_tolerance");
-  e.smoothing.h_min = p.get_double("SPH", "h_min");
-  const double h_max = p.get_double("SPH", "h_max");
-  e.smoothing.h_max = h_max > 0.0 ? h_max : std::numeric_limits<double>::infinity();
-  e.smoothing.max_iterations = static_cast<int>(p.get_int("SPH", "max_ghost_iterations"));
-  const char* T = "TimeIntegration";
-  e.time.time_begin = p.is_set(T, "time_begin") ? p.get_double(T, "time_begin") : s.ic.time;
-  e.time.time_end = p.get_double(T, "time_end");
-  e.time.dt_min = p.get_double(T, "dt_min");
-  e.time.dt_max = p.get_double(T, "dt_max");
-  e.time.limiter = p.get_bool(T, "limiter");
-  e.time.acceleration_criterion = p.get_double("SPH", "acceleration_criterion");
-  e.time.limiter_factor = static_cast<double>(p.get_int(T, "limiter_factor"));
-  if (!(e.time.time_end > e.time.time_begin))
-    throw InputError(p.message(T, "time_end", "must be later than time_begin"));
-  if (!(e.time.dt_min <= e.time.dt_max))
-    throw InputError(p.message(T, "dt_min", "must not exceed TimeIntegration:dt_max"));
-  if ((e.time.time_end - e.time.time_begin) / e.time.dt_max > 4.0e6)
-    throw InputError(
-        p.message(T, "dt_max", "is too small for the run length (at most 4e6 steps of dt_max)"));
-  e.threads = resolve_threads(p, o);
+  fill_settings(s, p, o);
+  return s;
+}
 
-  s.profile_file = !o.profile_file.empty() ? o.profile_file : p.get_string("Scheduler", "profile");
-  if (o.max_steps)
-    s.max_steps = *o.max_steps;
-  else if (p.get_int(T, "max_steps") > 0)
-    s.max_steps = p.get_int(T, "max_steps");
+RunSetup make_restart_setup(const Parameters& p, const RunOptions& o, int dimension,
+                            double time_begin, const Box& box) {
+  RunSetup s;
+  s.choice = scheme_choice(p, dimension);
+  s.neighbours = target_neighbours(p, s.choice);
+  s.ic.box = box;
+  s.ic.time = time_begin;
+  s.ic.source = "the checkpoint";
+  fill_settings(s, p, o);
+  // time_begin comes from the checkpoint whether or not the parameter file gives it.
+  s.settings.time.time_begin = time_begin;
   return s;
 }
 

@@ -3,6 +3,7 @@
 // `sphs run`, `sphs check` and `sphs ic`.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "io/initial_conditions.hpp"
@@ -34,7 +35,15 @@ double target_neighbours(const Parameters& params, const SchemeChoice& choice);
 // Scheduler:threads, else SPHS_THREADS, else all cores (0).
 int resolve_threads(const Parameters& params, const RunOptions& options);
 
+// InitialConditions:file_name, relative to the parameter file's folder.
+std::filesystem::path ic_file_path(const Parameters& params);
+
 // Everything, including reading/generating and validating the ICs.
 RunSetup make_run_setup(const Parameters& params, const RunOptions& options);
+// Everything but the ICs (sphs run --restart: the particles come from the
+// checkpoint, so the IC file need not exist any more and a scene is not
+// generated again). The box and time_begin are the checkpoint's; s.ic.gas stays empty.
+RunSetup make_restart_setup(const Parameters& params, const RunOptions& options, int dimension,
+                            double time_begin, const Box& box);
 
 }  // namespace sphs

@@ -19,6 +19,8 @@
 
 namespace sphs {
 
+class StateReader;
+class StateWriter;
 class TaskGraph;
 class TaskProfile;
 struct RunStatistics;
@@ -102,6 +104,16 @@ class Simulation {
   virtual void reset_run_statistics() = 0;
   virtual int threads() const = 0;
   virtual std::size_t rebuild_count() const = 0;
+  // Checkpoints (restarts). save_state writes everything the rest of the run
+  // depends on: the particles (all but transient fields), the integer time
+  // line, the step and rebuild counts and the space as it stands (its cell
+  // order fixes the order of every sum). restore_state is called instead of
+  // start() on an engine made with the same scheme and settings (time_end may
+  // differ) and continues exactly where save_state was: the following steps
+  // are bitwise those of the uninterrupted run. InputError if the state does
+  // not fit this engine.
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void restore_state(StateReader& in) = 0;
   // Integer time line, for tests.
   virtual integertime_t ti_current() const = 0;
   virtual const std::vector<integertime_t>& ti_end() const = 0;

@@ -30,6 +30,11 @@
 #include "space/cell.hpp"
 
 namespace sphs {
+class StateWriter;
+class StateReader;
+}  // namespace sphs
+
+namespace sphs {
 
 struct SpaceSettings {
   int cell_split_size = 400;    // Scheduler:cell_split_size: task cells hold at most this many
@@ -111,6 +116,13 @@ class Space {
 
   // Largest H at the last rebuild.
   double h_max() const { return h_max_; }
+
+  // Checkpoints (space_state.cpp): the space exactly as it is, tree, lists and
+  // rebuild positions, because the sums of a restarted run must run in the
+  // order the interrupted run would have used. restore_state checks the data
+  // against `particles` (the restored particle count); InputError if inconsistent.
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in, std::size_t particles);
 
  private:
   void split(const ParticleData& particles, int cell, std::vector<std::size_t>& order,
