@@ -25,6 +25,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import zlib
 from pathlib import Path
 
 import h5py
@@ -160,6 +161,53 @@ def file_size_limit(nbytes):
     return limit
 
 
+SPHS = None  # the binary under test (set by main), for makers that run it
+
+
+def checkpointed(*edits, make=None):
+    """Maker: a valid run folder (ic() unless `make`) in which sphs has run 2 steps with
+    Restarts:enable, leaving restart/sphs.rst; then each edit(run folder) is applied."""
+    def maker(run):
+        (make or ic())(run)
+        subprocess.run([SPHS, "run", P, "--threads", "1", "--steps", "2", "-P", "Restarts:enable=true"],
+                       cwd=run, check=True, capture_output=True, timeout=TIMEOUT)
+        for e in edits:
+            e(run)
+    return maker
+
+
+RST = "restart/sphs.rst"
+
+
+def rst_bytes(fn):  # replace the checkpoint's bytes by fn(bytes)
+    def edit(run):
+        f = run / RST
+        f.write_bytes(fn(f.read_bytes()))
+    return edit
+
+
+def flip(offset_fraction):
+    def fn(b):
+        b = bytearray(b)
+        b[int(len(b) * offset_fraction)] ^= 0x04
+        return bytes(b)
+    return fn
+
+
+def format_version(v):
+    """The header of restart_file.hpp with another format version and a consistent header CRC."""
+    def fn(b):
+        head = bytearray(b[:40])
+        head[8:12] = v.to_bytes(4, sys.byteorder)
+        head[32:36] = zlib.crc32(bytes(head[:32])).to_bytes(4, sys.byteorder)
+        return bytes(head) + b[40:]
+    return fn
+
+
+def new_ic(side):  # the IC file replaced by one with side^3 particles
+    return lambda run: write_ic(run / "ic.hdf5", *lattice(side))
+
+
 def C(name, make, commands, expect, rc=1, xfail=None, may_change=(), absent=(), preexec=None,
       stdout=None):
     """One case. commands: one argument tuple or a tuple of them (each run in its own
@@ -173,6 +221,10 @@ def C(name, make, commands, expect, rc=1, xfail=None, may_change=(), absent=(), 
     return dict(name=name, make=make, commands=commands, expect=expect or (), rc=rc,
                 xfail=xfail, may_change=set(may_change), absent=absent, preexec=preexec,
                 stdout=stdout)
+
+
+def restart(*extra):
+    return ("run", P, "--threads", "1", "--restart", "restart") + extra
 
 
 RUN_OUTPUTS = ("output", "output/snapshot_0000.hdf5", "output/snapshot_0000.xmf",
@@ -257,6 +309,24 @@ CASES = [
     # used_parameters.yml goes through a temporary and is checked after closing: a full disk
     # is an error, never a truncated file. (A long unused basename makes the file ~2.3 kB;
     # statistics.txt after 0 steps is ~1 kB, below the 1500-byte limit.)
+    # --- restarts (sphs run --restart DIR): nothing may be written when the checkpoint is refused ---
+    C("valid_restart", checkpointed(), restart(), None, rc=0, may_change=RUN_OUTPUTS + (RST, RST + ".prev", "output/snapshot_0001.hdf5", "output/snapshot_0001.xmf", "output/used_parameters.step2.yml"), stdout="continuing from restart/sphs.rst at step 2"),
+    C("restart_missing_folder", ic(), restart()[:-1] + ("nosuch",), "--restart nosuch: no such folder"),
+    C("restart_folder_is_a_file", plus(ic(), regular_file("restart")), restart(), "--restart restart: not a folder"),
+    C("restart_no_checkpoint", plus(ic(), lambda run: (run / "restart").mkdir()), restart(), "restart/sphs.rst: no checkpoint to continue from"),
+    C("restart_not_a_restart_file", checkpointed(lambda run: (run / RST).write_text("not a checkpoint\n")), restart(), "restart/sphs.rst: not an sphs restart file"),
+    C("restart_corrupted_payload", checkpointed(rst_bytes(flip(0.6))), restart(), "restart/sphs.rst: restart file corrupted (checksum mismatch)"),
+    C("restart_corrupted_header", checkpointed(rst_bytes(lambda b: b[:20] + bytes([b[20] ^ 1]) + b[21:])), restart(), "restart/sphs.rst: restart file header corrupted"),
+    C("restart_truncated", checkpointed(rst_bytes(lambda b: b[:len(b) // 2])), restart(), ("restart/sphs.rst: restart file truncated", "bytes)")),
+    C("restart_empty_file", checkpointed(rst_bytes(lambda b: b"")), restart(), "restart/sphs.rst: restart file truncated (0 bytes"),
+    C("restart_other_format_version", checkpointed(rst_bytes(format_version(99))), restart(), "restart/sphs.rst: restart file format version 99, but this sphs reads version 1"),
+    C("restart_other_scheme", checkpointed(), restart("-P", "SPH:scheme=classic"), "restart/sphs.rst: written by a 3D sphs/hoct4 run, but the parameters describe a 3D classic/hoct4 run"),
+    C("restart_other_kernel", checkpointed(), restart("-P", "SPH:kernel=cubic"), "restart/sphs.rst: written by a 3D sphs/hoct4 run, but the parameters describe a 3D sphs/cubic run"),
+    C("restart_other_dimension", checkpointed(), restart("-P", "InitialConditions:dimension=2"), "restart/sphs.rst: written by a 3D sphs/hoct4 run, but the parameters describe a 2D sphs/hoct4 run"),
+    C("restart_other_particle_count", checkpointed(new_ic(5)), restart(), ("restart/sphs.rst: holds 64 particles, but the initial conditions", "ic.hdf5 hold 125")),
+    C("restart_changed_parameter", checkpointed(), restart("-P", "SPH:CFL_condition=0.1"), ("(-P SPH:CFL_condition=0.1): SPH:CFL_condition: is 0.1 but the checkpoint restart/sphs.rst was written with", "may change only")),
+    C("restart_time_end_before_checkpoint", checkpointed(), restart("-P", "TimeIntegration:time_end=1e-9"), ("restart/sphs.rst: TimeIntegration:time_end = 1e-09 ends before the current steps", "give a later time_end")),
+
     C("output_disk_full_in_used_parameters", ic(extra="Snapshots: {enable: false, basename: %s}\n" % ("b" * 1200)), ("run", P, "--threads", "1", "--steps", "0"), "used_parameters.yml", preexec=file_size_limit(1500), may_change=("output", "statistics.txt"), absent=("output/used_parameters.yml",)),
 ]
 # fmt: on
@@ -342,6 +412,8 @@ def main():
     ap.add_argument("-v", action="store_true", help="print every command and its stderr")
     a = ap.parse_args()
     sphs = str(Path(a.sphs).resolve())
+    global SPHS
+    SPHS = sphs
     scratch = Path(a.scratch).resolve()
     names = [c["name"] for c in CASES]
     assert len(names) == len(set(names)), "duplicate case names"
