@@ -38,7 +38,7 @@ endforeach()
 configure_file(engine_table.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/instances/engine_table.cpp @ONLY)
 list(APPEND _sphs_instances ${CMAKE_CURRENT_BINARY_DIR}/instances/engine_table.cpp)
 
-add_library(sphs_engine_instances STATIC factory.cpp particle_state.cpp ${_sphs_instances})
+add_library(sphs_engine_instances STATIC factory.cpp ${_sphs_instances})
 target_include_directories(sphs_engine_instances PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sphs_engine_instances PUBLIC sphs_engine_core sphs_space sphs_tasks sphs_physics)
 

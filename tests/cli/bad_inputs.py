@@ -300,6 +300,7 @@ CASES = [
     # --- output ---------------------------------------------------------------------------------
     C("output_subdir_below_a_file", plus(ic(extra="Snapshots: {subdir: blocker/out}\n"), regular_file("blocker")), RUN, ("params.yml:3: Snapshots:subdir", "blocker is not a folder")),
     C("output_subdir_is_a_file", plus(ic(extra="Snapshots: {subdir: blocker}\n"), regular_file("blocker")), RUN, ("params.yml:3: Snapshots:subdir", "blocker is not a folder")),
+    C("output_restart_subdir_is_a_file", plus(ic(extra="Restarts: {enable: true, subdir: blocker}\n"), regular_file("blocker")), RUN, ("params.yml:3: Restarts:subdir", "blocker is not a folder")),
     # Every output location is checked before anything is written (command_run).
     C("output_statistics_below_a_file", plus(ic(extra="Statistics: {file_name: blocker/statistics.txt}\n"), regular_file("blocker")), RUN, ("Statistics:file_name", "cannot write blocker/statistics.txt", "is not a folder")),
     # HDF5 1.10.8 (Debian 12) used to crash in its atexit handler after an H5Fclose that
