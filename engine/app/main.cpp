@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
   add_params_options(run, cl, true);
   add_thread_option(run, cl);
   run->add_option("--steps", cl.steps, "stop after N steps")->check(non_negative_integer);
-  run->add_option("--restart", cl.options.restart_dir, "continue from the restart files in DIR");
+  run->add_option("--restart", cl.options.restart_dir,
+                  "continue from the checkpoint DIR/<Restarts:basename>.rst");
   run->add_option("--profile", cl.options.profile_file,
                   "write per-task timings to FILE.csv (step,type,subtype,ci,cj,thread,...)");
 

@@ -20,7 +20,12 @@ std::vector<SectionSpec> builtin_sections() {
       {"Snapshots", "HDF5 snapshots with an XDMF sidecar", false},
       {"Statistics", "Global conservation diagnostics written to a text file", false},
       {"Scheduler", "Threads, cell splitting, task profiling", false},
-      {"Restarts", "Restart dumps for continuing a run bitwise identically", false},
+      {"Restarts",
+       "Checkpoints for continuing a run bitwise identically (sphs run PARAMS --restart DIR; "
+       "README \"Restarts\"). A restart may change TimeIntegration:time_end, max_steps and "
+       "dt_min, Scheduler:threads and profile, and the Snapshots, Statistics and Restarts "
+       "sections; any other parameter must be as in the checkpoint",
+       false},
   };
 }
 

@@ -229,6 +229,11 @@ int command_run(const Parameters& params, const RunOptions& options) {
     Checkpoint checkpoint(find_checkpoint(options.restart_dir, restart_base));
     ck = checkpoint.info();
     checkpoint_source = checkpoint.source();
+    if (ck.code_version != version() || ck.git_revision != git_revision())
+      spdlog::warn(
+          "{} was written by sphs {} (git {}), this is sphs {} (git {}): the continuation need "
+          "not be bitwise that of an uninterrupted run",
+          checkpoint_source, ck.code_version, ck.git_revision, version(), git_revision());
     // The dimension a run takes from its IC file is the checkpoint's (the ICs are not read).
     const bool dimension_given =
         !params.scene().empty() || params.get_int("InitialConditions", "dimension") > 0;
