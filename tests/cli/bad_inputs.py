@@ -312,6 +312,7 @@ CASES = [
     # statistics.txt after 0 steps is ~1 kB, below the 1500-byte limit.)
     # --- restarts (sphs run --restart DIR): nothing may be written when the checkpoint is refused ---
     C("valid_restart", checkpointed(), restart(), None, rc=0, may_change=RUN_OUTPUTS + (RST, RST + ".prev", "output/snapshot_0001.hdf5", "output/snapshot_0001.xmf", "output/used_parameters.step2.yml"), stdout="continuing from restart/sphs.rst at step 2"),
+    C("valid_restart_later_time_end", checkpointed(), restart("-P", "TimeIntegration:time_end=0.2", "--steps", "3"), None, rc=0, may_change=RUN_OUTPUTS + ("output/used_parameters.step2.yml",), stdout="restart: TimeIntegration:time_end: 0.1 -> 0.2"),
     C("restart_missing_folder", ic(), restart()[:-1] + ("nosuch",), "--restart nosuch: no such folder"),
     C("restart_folder_is_a_file", plus(ic(), regular_file("restart")), restart(), "--restart restart: not a folder"),
     C("restart_no_checkpoint", plus(ic(), lambda run: (run / "restart").mkdir()), restart(), "restart/sphs.rst: no checkpoint to continue from"),

@@ -24,8 +24,9 @@ import numpy as np
 TIMEOUT = 300
 
 
-def params_text(scheme, kernel, side, time_end):
-    return f"""Scene: {{name: sedov_2d, dimension: 2, particles_per_side: {side}, energy: 1.0, energy_particles: 12}}
+def params_text(scheme, kernel, side, time_end, dim=2):
+    # 12 (2D) or 32 (3D) central particles close the second lattice shell (examples/sedov_*).
+    return f"""Scene: {{name: sedov_{dim}d, dimension: {dim}, particles_per_side: {side}, energy: 1.0, energy_particles: {12 if dim == 2 else 32}}}
 SPH: {{scheme: {scheme}, kernel: {kernel}}}
 EoS: {{gamma: 1.6666666666666667}}
 TimeIntegration: {{time_end: {time_end}, dt_max: 1e-2, limiter: true}}
@@ -117,9 +118,10 @@ def assert_mixed_bins(stdout_after, n, first_step):
 
 
 # --- cases ----------------------------------------------------------------------------
-def case_steps(sphs, scratch, scheme="classic", kernel="cubic", side=24, time_end=0.04, k=20):
+def case_steps(sphs, scratch, scheme="classic", kernel="cubic", side=24, time_end=0.04, k=20,
+               dim=2):
     """Checkpoint at --steps K (Restarts:enable), continue with --restart on 2 threads."""
-    text = params_text(scheme, kernel, side, time_end)
+    text = params_text(scheme, kernel, side, time_end, dim)
     ref, ref_out = reference(sphs, scratch, text, "%s_%s_reference" % (scheme, kernel))
     total = max(step_lines(ref_out))
     check(total > k + 8, "the reference run has only %d steps" % total)
@@ -129,13 +131,17 @@ def case_steps(sphs, scratch, scheme="classic", kernel="cubic", side=24, time_en
     check((run / "restart/sphs.rst").is_file(), "restart/sphs.rst missing")
     out2 = sphs_run(sphs, run, "--threads", "2", "--restart", "restart")
     check("continuing from restart/sphs.rst at step %d" % k in out2, "restart banner missing")
-    assert_mixed_bins(out2, side * side, k + 1)
+    assert_mixed_bins(out2, side**dim, k + 1)
     nsnap = compare_outputs(ref, run)
     return "%d steps, checkpoint at step %d, %d snapshots identical" % (total, k, nsnap)
 
 
 def case_sphs_hoct4(sphs, scratch):
     return case_steps(sphs, scratch, "sphs", "hoct4", side=24, time_end=0.06, k=9)
+
+
+def case_classic_3d(sphs, scratch):
+    return case_steps(sphs, scratch, "classic", "cubic", side=12, time_end=0.04, k=9, dim=3)
 
 
 def case_previous_checkpoint(sphs, scratch):
@@ -219,7 +225,7 @@ def case_sigint(sphs, scratch):
     return case_sigterm(sphs, scratch, signal.SIGINT)
 
 
-CASES = {"steps": case_steps, "sphs_hoct4": case_sphs_hoct4, "previous": case_previous_checkpoint,
+CASES = {"steps": case_steps, "sphs_hoct4": case_sphs_hoct4, "classic_3d": case_classic_3d, "previous": case_previous_checkpoint,
          "twice": case_twice, "sigterm": case_sigterm, "sigint": case_sigint}
 
 
