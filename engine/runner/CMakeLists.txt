@@ -44,7 +44,7 @@ target_link_libraries(sphs_engine_instances PUBLIC sphs_engine_core sphs_space s
 
 # The commands (command_run / command_check / command_ic of commands.hpp).
 if(TARGET sphs_params AND TARGET sphs_io AND TARGET sphs_log AND TARGET sphs_scene)
-  add_library(sphs_runner STATIC commands.cpp run_setup.cpp)
+  add_library(sphs_runner STATIC checkpoint.cpp commands.cpp run_setup.cpp stop_signal.cpp)
   target_link_libraries(sphs_runner PUBLIC sphs_engine_instances sphs_params sphs_io sphs_log
                         sphs_scene sphs_units)
 endif()
