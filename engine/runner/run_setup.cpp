@@ -185,6 +185,7 @@ RunSetup make_restart_setup(const Parameters& p, const RunOptions& o, int dimens
   RunSetup s;
   s.choice = scheme_choice(p, dimension);
   s.neighbours = target_neighbours(p, s.choice);
+  s.choice.sphs.neighbours = s.neighbours;
   s.ic.box = box;
   s.ic.time = time_begin;
   s.ic.source = "the checkpoint";

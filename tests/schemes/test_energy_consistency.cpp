@@ -77,18 +77,22 @@ template <int Dim, class K>
 void check(int n) {
   const double consistent = energy_rate<Dim, K>(true, n);
   const double paper = energy_rate<Dim, K>(false, n);
-  std::printf("%dD %-8s |dE/dt| / sum |terms|: energy_consistent %.2e, entropy (paper) %.2e\n",
-              Dim, std::string(K::name).c_str(), consistent, paper);
+  std::printf("%dD %-8s |dE/dt| / sum |terms|: energy_consistent %.2e, entropy (paper) %.2e\n", Dim,
+              std::string(K::name).c_str(), consistent, paper);
   EXPECT_LT(consistent, 1e-12);  // rounding of sums of ~N_H terms per particle
   EXPECT_GT(paper, 1e-4);        // the residual the term removes
 }
 
-TEST(EnergyConsistency, OneD) { check<1, Hoct4Kernel>(120); }
+TEST(EnergyConsistency, OneD) {
+  check<1, Hoct4Kernel>(120);
+}
 TEST(EnergyConsistency, TwoD) {
   check<2, Hoct4Kernel>(24);
   check<2, CubicKernel>(24);
 }
-TEST(EnergyConsistency, ThreeD) { check<3, Hoct4Kernel>(12); }
+TEST(EnergyConsistency, ThreeD) {
+  check<3, Hoct4Kernel>(12);
+}
 
 }  // namespace
 }  // namespace sphs

@@ -51,7 +51,12 @@ TEST(SchemeContract, ClassicCarriesNoGradientFitFields) {
   const auto s = test::sphs_scheme<3, Hoct4Kernel>(true).fields();
   EXPECT_TRUE(s.contains(Field::gradient_moments));
   EXPECT_TRUE(s.contains(Field::mass_rate));
-  EXPECT_FALSE(s.contains(Field::grad_h_factor));
+  // SPHS carries grad-h fields only for the energy-consistent thermal equation (11.4).
+  EXPECT_TRUE(s.contains(Field::grad_h_factor));
+  SphsParameters paper;
+  paper.energy_consistent = false;
+  const SphsScheme<3, Hoct4Kernel> paper_scheme(paper, test::gas());
+  EXPECT_FALSE(paper_scheme.fields().contains(Field::grad_h_factor));
 }
 
 }  // namespace
