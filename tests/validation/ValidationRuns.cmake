@@ -2,14 +2,16 @@
 # params.yml in its own working directory and then a checker command that
 # compares the last snapshot with the analytic solution and exits non-zero on
 # failure. Registered with the ctest label `validation` (not in the default
-# run: `ctest -L validation`).
+# run: `ctest -L validation`), or the one given by LABEL (issue 7's long runs
+# use `stability`); the test is named <label>_<name>.
 #
 #   sphs_add_validation_run(<name> <example_dir>
 #       [OVERRIDES Section:key=value ...]   # passed to sphs run as -P
 #       [THREADS n]                          # default 2
 #       [TIMEOUT seconds]                    # default 600
 #       [CHECKER command args ...]           # default: python3 <example>/plot.py --check
-#       [SWEEP Section:key v1 v2 ...])       # one run per value (convergence tests)
+#       [SWEEP Section:key v1 v2 ...]        # one run per value (convergence tests)
+#       [LABEL label])                       # ctest label and name prefix; default validation
 #
 # In CHECKER arguments, @WORK@ is the run directory, @EXAMPLE@ the example
 # folder and, with SWEEP, @RUNS@ expands to "v1:<WORK>/v1/output v2:...", the
@@ -17,10 +19,9 @@
 # and SPHS_VALIDATION_RUNS is ON (the default); the label keeps them out of the default run.
 option(SPHS_VALIDATION_RUNS "Register the example runs (ctest label validation)" ON)
 
-set(SPHS_VALIDATION_DRIVER ${CMAKE_CURRENT_LIST_DIR}/run_validation.cmake)
 
 function(sphs_add_validation_run name example_dir)
-  cmake_parse_arguments(PARSE_ARGV 2 ARG "" "THREADS;TIMEOUT" "OVERRIDES;CHECKER;SWEEP")
+  cmake_parse_arguments(PARSE_ARGV 2 ARG "" "THREADS;TIMEOUT;LABEL" "OVERRIDES;CHECKER;SWEEP")
   if(NOT SPHS_VALIDATION_RUNS OR NOT TARGET sphs)
     return()
   endif()
@@ -33,6 +34,9 @@ function(sphs_add_validation_run name example_dir)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
+  endif()
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL validation)
   endif()
   if(NOT ARG_CHECKER)
     set(ARG_CHECKER /usr/bin/python3 ${example}/plot.py --check)
@@ -47,10 +51,11 @@ function(sphs_add_validation_run name example_dir)
     string(REPLACE ";" "|" sweep_values "${ARG_SWEEP}")
   endif()
   set(work ${CMAKE_CURRENT_BINARY_DIR}/runs/${name})
-  add_test(NAME validation_${name}
+  add_test(NAME ${ARG_LABEL}_${name}
            COMMAND ${CMAKE_COMMAND} -DSPHS=$<TARGET_FILE:sphs> -DEXAMPLE=${example}
                    -DWORK=${work} -DTHREADS=${ARG_THREADS} "-DOVERRIDES=${overrides}"
                    "-DCHECKER=${checker}" "-DSWEEP_KEY=${sweep_key}"
-                   "-DSWEEP_VALUES=${sweep_values}" -P ${SPHS_VALIDATION_DRIVER})
-  set_tests_properties(validation_${name} PROPERTIES LABELS validation TIMEOUT ${ARG_TIMEOUT})
+                   "-DSWEEP_VALUES=${sweep_values}" -P
+                   ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_validation.cmake)
+  set_tests_properties(${ARG_LABEL}_${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT})
 endfunction()

@@ -104,8 +104,9 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
 
   const hid_t gas = H5Gopen2(file, "PartType0", H5P_DEFAULT);
   if (gas < 0) fail(path, "no /PartType0");
-  for (const char* name : {"Coordinates", "Velocities", "Masses", "Density", "Pressure",
-                           "InternalEnergy", "ParticleIDs", "SmoothingLength"}) {
+  for (const char* name :
+       {"Coordinates", "Velocities", "Masses", "Density", "Pressure", "InternalEnergy", "Entropy",
+        "ParticleIDs", "SmoothingLength", "TimeBin"}) {
     if (H5Lexists(gas, name, H5P_DEFAULT) <= 0) continue;
     const hid_t d = H5Dopen2(gas, name, H5P_DEFAULT);
     const hid_t space = H5Dget_space(d);

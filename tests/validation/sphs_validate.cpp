@@ -10,6 +10,16 @@
 //   sphs_validate kelvin_helmholtz DIR [--fit T0 T1] [--max-growth-error 0.25]
 //   sphs_validate mixing DIR            (the inner-stripe gas spreads: mixing grows)
 //   sphs_validate blob   DIR            (surviving cloud fraction vs t / t_KH)
+//   sphs_validate sanity DIR [--min-time-bins N]
+//       (issue 7: every snapshot finite, rho, A, m, H > 0; N populated time bins)
+//   sphs_validate pressure_equilibrium DIR [--from T] [--max-mean-pressure-error X]
+//                 [--max-p99-pressure-error X] [--max-mach X]
+//   sphs_validate scatter DIR [--max-fraction X]   (particles thrown across a contact)
+//   sphs_validate energy_drift STATISTICS_FILE [--max-drift X]
+//   CHECK1 ARGS --and CHECK2 ARGS ...   (several checks in one call)
+//   sphs_validate compare PROBLEM METRIC FACTOR A:DIR_A B:DIR_B
+//       (METRIC of run B must be >= FACTOR x that of run A: B is a documented
+//        bad variant, e.g. issue 7's Sedov blast without the time-step limiter)
 //   sphs_validate convergence PROBLEM METRIC MIN_ORDER N1:DIR1 N2:DIR2 ...
 //       (METRIC of PROBLEM at resolutions N_k; the order -d ln METRIC / d ln N
 //        from a least-squares fit must be >= MIN_ORDER; e.g. issue 5's
@@ -44,8 +54,10 @@ namespace {
 
 struct Options {
   std::string problem, target;
-  std::map<std::string, double> limits;  // --max-xxx
+  std::map<std::string, double> limits;    // --max-xxx
+  std::map<std::string, double> minimums;  // --min-xxx
   double fit0 = 0.3, fit1 = 1.0;
+  double from = NAN;  // --from T: time-series limits apply to snapshots at t >= T
 };
 
 bool failed = false;
@@ -324,6 +336,179 @@ void check_blob(const Options& o) {
   report("t_KH", blob.kelvin_helmholtz_time());
 }
 
+// ---- issue 7: stability runs ----------------------------------------------------------
+
+// Every snapshot of the run: every field finite, and the quantities that must be
+// positive are (density, entropy A, mass, support radius). Also counts the
+// populated time bins: --min-time-bins N requires some snapshot to hold
+// particles on at least N different bins (individual time steps really used).
+void check_sanity(const Options& o) {
+  const auto files = snapshots(o.target);
+  std::size_t bad_total = 0, particles = 0, most_bins = 0;
+  for (const auto& file : files) {
+    const sv::Snapshot s = sv::read_snapshot(file);
+    std::size_t nonfinite = 0, nonpositive = 0;
+    for (const auto& [name, values] : s.fields)
+      for (double x : values)
+        if (!std::isfinite(x)) ++nonfinite;
+    for (const char* name : {"Density", "Entropy", "Masses", "SmoothingLength"})
+      for (double x : s.field(name))
+        if (!(x > 0.0)) ++nonpositive;
+    std::set<double> bins;
+    if (s.fields.count("TimeBin"))
+      bins.insert(s.field("TimeBin").begin(), s.field("TimeBin").end());
+    std::printf("t: %.4f  non_finite: %zu  non_positive_rho_A_m_H: %zu  time_bins: %zu\n", s.time,
+                nonfinite, nonpositive, bins.size());
+    bad_total += nonfinite + nonpositive;
+    particles = s.count;
+    most_bins = std::max(most_bins, bins.size());
+  }
+  std::printf("snapshots: %zu\nparticles: %zu\n", files.size(), particles);
+  report("bad_values", static_cast<double>(bad_total), 0.0);
+  report("most_time_bins", static_cast<double>(most_bins));
+  const auto need = o.minimums.find("time-bins");
+  if (need != o.minimums.end() && static_cast<double>(most_bins) < need->second) {
+    std::printf("fewer than %g populated time bins: FAIL\n", need->second);
+    failed = true;
+  }
+}
+
+// |P_i/P0 - 1| against the uniform initial pressure Scene:pressure: the
+// volume-weighted (m/rho) mean and the 99th percentile over the particles, and
+// the largest Mach number |v|/c. The limits apply to every snapshot at t >=
+// --from (default: the last snapshot only).
+void check_pressure_equilibrium(const Options& o) {
+  const auto files = snapshots(o.target);
+  const double from = o.from;
+  double worst_mean = 0.0, worst_p99 = 0.0, worst_mach = 0.0;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const sv::Snapshot s = sv::read_snapshot(files[k]);
+    const double P0 = s.parameter("Scene:pressure", NAN);
+    const double gamma = s.parameter("EoS:gamma", 5.0 / 3.0);
+    if (!(P0 > 0.0)) throw std::runtime_error(s.path.string() + ": no Scene:pressure");
+    const auto& m = s.field("Masses");
+    const auto& rho = s.field("Density");
+    const auto& P = s.field("Pressure");
+    const auto& v = s.field("Velocities");
+    std::vector<double> error(s.count);
+    double sum = 0.0, volume = 0.0, mach = 0.0;
+    for (std::size_t i = 0; i < s.count; ++i) {
+      error[i] = std::abs(P[i] / P0 - 1.0);
+      sum += m[i] / rho[i] * error[i];
+      volume += m[i] / rho[i];
+      const double speed = std::sqrt(v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] +
+                                     v[3 * i + 2] * v[3 * i + 2]);
+      mach = std::max(mach, speed / std::sqrt(gamma * P[i] / rho[i]));
+    }
+    const std::size_t at = std::min(s.count - 1, static_cast<std::size_t>(0.99 * s.count));
+    std::nth_element(error.begin(), error.begin() + at, error.end());
+    const double mean = sum / volume, p99 = error[at];
+    std::printf("t: %.4f  mean_pressure_error: %.4g  p99_pressure_error: %.4g  max_mach: %.4g\n",
+                s.time, mean, p99, mach);
+    const bool judged = std::isnan(from) ? k + 1 == files.size() : s.time >= from - 1e-12;
+    if (judged) {
+      worst_mean = std::max(worst_mean, mean);
+      worst_p99 = std::max(worst_p99, p99);
+      worst_mach = std::max(worst_mach, mach);
+    }
+  }
+  report("mean_pressure_error", worst_mean, limit(o, "mean-pressure-error", NAN));
+  report("p99_pressure_error", worst_p99, limit(o, "p99-pressure-error", NAN));
+  report("max_mach", worst_mach, limit(o, "mach", NAN));
+}
+
+// Particle scattering across a contact. The two phases are told apart by the
+// initial entropy A (first snapshot): at a pressure-equilibrium contact of
+// densities rho_1 < rho_2, A_1/A_2 = (rho_2/rho_1)^gamma, and the split is at
+// the geometric mean of the extreme initial entropies (labels follow the
+// particles by ParticleIDs, so mass or entropy dissipation does not relabel
+// them). A particle is scattered when no other particle of its own phase lies
+// within its support radius H_i (minimum periodic image): it sits more than
+// one smoothing length deep inside the other phase. The limit applies to the
+// scattered fraction of each phase, the worst over all snapshots.
+void check_scatter(const Options& o) {
+  const auto files = snapshots(o.target);
+  const sv::Snapshot first = sv::read_snapshot(files.front());
+  const auto& A0 = first.field("Entropy");
+  const auto [lo, hi] = std::minmax_element(A0.begin(), A0.end());
+  if (!(*lo > 0.0) || !(*hi > 2.0 * *lo))
+    throw std::runtime_error(first.path.string() + ": no two phases in the initial entropy");
+  const double split = std::sqrt(*lo * *hi);
+  std::map<double, int> phase_of;  // ParticleIDs -> 0 (dense, low A) or 1 (light, high A)
+  const auto& ids0 = first.field("ParticleIDs");
+  std::size_t n_phase[2] = {0, 0};
+  for (std::size_t i = 0; i < first.count; ++i) {
+    phase_of[ids0[i]] = A0[i] > split ? 1 : 0;
+    ++n_phase[A0[i] > split ? 1 : 0];
+  }
+  double worst[2] = {0.0, 0.0};
+  for (const auto& file : files) {
+    const sv::Snapshot s = sv::read_snapshot(file);
+    const auto& x = s.field("Coordinates");
+    const auto& H = s.field("SmoothingLength");
+    const auto& ids = s.field("ParticleIDs");
+    std::vector<int> phase(s.count);
+    for (std::size_t i = 0; i < s.count; ++i) phase[i] = phase_of.at(ids[i]);
+    std::size_t scattered[2] = {0, 0};
+    for (std::size_t i = 0; i < s.count; ++i) {
+      bool found = false;
+      for (std::size_t j = 0; j < s.count && !found; ++j) {
+        if (j == i || phase[j] != phase[i]) continue;
+        double r2 = 0.0;
+        for (int d = 0; d < s.dimension; ++d) {
+          double dx = x[3 * i + d] - x[3 * j + d];
+          dx -= s.box[d] * std::round(dx / s.box[d]);
+          r2 += dx * dx;
+        }
+        found = r2 < H[i] * H[i];
+      }
+      if (!found) ++scattered[phase[i]];
+    }
+    const double f0 = static_cast<double>(scattered[0]) / static_cast<double>(n_phase[0]);
+    const double f1 = static_cast<double>(scattered[1]) / static_cast<double>(n_phase[1]);
+    std::printf("t: %.4f  scattered_dense: %zu  scattered_light: %zu\n", s.time, scattered[0],
+                scattered[1]);
+    worst[0] = std::max(worst[0], f0);
+    worst[1] = std::max(worst[1], f1);
+  }
+  std::printf("dense_particles: %zu\nlight_particles: %zu\n", n_phase[0], n_phase[1]);
+  report("scattered_fraction_dense", worst[0], limit(o, "fraction", NAN));
+  report("scattered_fraction_light", worst[1], limit(o, "fraction", NAN));
+}
+
+// Total energy drift from a statistics file (engine/log/statistics.cpp: time,
+// E_kin, E_int, E_pot, E_tot, ... per line): max_t |E(t) - E(0)| / |E(0)| is
+// the asserted number; the same relative to E_kin(0) is reported as well
+// (in a nearly static flow E is mostly thermal, and that ratio is the harder
+// one).
+void check_energy_drift(const Options& o) {
+  std::FILE* f = std::fopen(o.target.c_str(), "r");
+  if (!f) throw std::runtime_error(o.target + ": cannot open the statistics file");
+  char line[4096];
+  double t0 = NAN, E0 = NAN, K0 = NAN, t_last = NAN, drift_last = NAN, worst = 0.0;
+  std::size_t lines = 0;
+  while (std::fgets(line, sizeof line, f)) {
+    if (line[0] == '#') continue;
+    double t, K, U, W, E;
+    if (std::sscanf(line, "%lf %lf %lf %lf %lf", &t, &K, &U, &W, &E) != 5) continue;
+    if (lines++ == 0) {
+      t0 = t;
+      E0 = E;
+      K0 = K;
+    }
+    t_last = t;
+    drift_last = E - E0;
+    worst = std::max(worst, std::abs(E - E0));
+  }
+  std::fclose(f);
+  if (lines < 2) throw std::runtime_error(o.target + ": fewer than two statistics lines");
+  std::printf("lines: %zu\nt_first: %.6g\nt_last: %.6g\nE_tot_first: %.10g\nE_kin_first: %.6g\n",
+              lines, t0, t_last, E0, K0);
+  report("final_energy_drift", drift_last / std::abs(E0));
+  report("max_energy_drift_over_E_kin", worst / std::abs(K0));
+  report("max_energy_drift", worst / std::abs(E0), limit(o, "drift", NAN));
+}
+
 void run_check(const Options& o);
 
 // Runs PROBLEM on each N:DIR and fits the convergence order of METRIC.
@@ -353,43 +538,87 @@ int check_convergence(int argc, char** argv) {
   return order >= min_order ? 0 : 1;
 }
 
+// Runs PROBLEM on two runs A:DIR and B:DIR and requires METRIC(B) >= FACTOR *
+// METRIC(A): B is the documented bad variant (e.g. no time-step limiter) and
+// the check asserts that it is measurably worse, not that it passes.
+int check_compare(int argc, char** argv) {
+  if (argc != 7) return 2;
+  Options o;
+  o.problem = argv[2];
+  const std::string metric = argv[3];
+  const double factor = std::atof(argv[4]);
+  double value[2] = {NAN, NAN};
+  std::string label[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string item = argv[5 + k];
+    const auto colon = item.find(':');
+    if (colon == std::string::npos) return 2;
+    label[k] = item.substr(0, colon);
+    o.target = item.substr(colon + 1);
+    metrics.clear();
+    std::printf("--- %s: %s\n", label[k].c_str(), o.target.c_str());
+    run_check(o);
+    if (!metrics.count(metric)) throw std::runtime_error("metric " + metric + " not measured");
+    value[k] = metrics[metric];
+  }
+  failed = false;  // the per-run thresholds do not apply here
+  const double ratio = value[1] / value[0];
+  const bool ok = value[1] >= factor * value[0];
+  std::printf("%s_ratio_%s_over_%s: %.4g%s\n", metric.c_str(), label[1].c_str(), label[0].c_str(),
+              ratio, ok ? "" : "  (below the required factor: FAIL)");
+  return ok ? 0 : 1;
+}
+
 int usage() {
   std::fprintf(stderr,
-               "usage: sphs_validate sod|sedov|noh|gresho|kelvin_helmholtz|mixing|blob "
-               "SNAPSHOT|DIR [--max-NAME VALUE] [--fit T0 T1]\n");
+               "usage: sphs_validate "
+               "sod|sedov|noh|gresho|kelvin_helmholtz|mixing|blob|sanity|pressure_equilibrium|"
+               "scatter SNAPSHOT|DIR [--max-NAME VALUE] [--fit T0 T1] [--from T]\n"
+               "       sphs_validate energy_drift STATISTICS_FILE [--max-drift X]\n"
+               "       CHECK1 ... --and CHECK2 ...  (several checks, worst exit status)\n"
+               "       sphs_validate convergence PROBLEM METRIC MIN_ORDER N1:DIR1 N2:DIR2 ...\n"
+               "       sphs_validate compare PROBLEM METRIC FACTOR A:DIR_A B:DIR_B\n");
   return 2;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 3) return usage();
-  if (std::string(argv[1]) == "convergence") {
-    try {
-      const int rc = check_convergence(argc, argv);
-      return rc == 2 ? usage() : rc;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "sphs_validate: error: %s\n", e.what());
-      return 1;
-    }
-  }
+namespace {
+// One check: PROBLEM TARGET [options] in args[0..n).
+int run_one(const std::vector<std::string>& args) {
+  if (args.size() < 2) return usage();
   Options o;
-  o.problem = argv[1];
-  o.target = argv[2];
-  for (int i = 3; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.rfind("--max-", 0) == 0 && i + 1 < argc) {
-      o.limits[a.substr(6)] = std::atof(argv[++i]);
-    } else if (a == "--fit" && i + 2 < argc) {
-      o.fit0 = std::atof(argv[++i]);
-      o.fit1 = std::atof(argv[++i]);
+  o.problem = args[0];
+  o.target = args[1];
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--max-", 0) == 0 && i + 1 < args.size()) {
+      o.limits[a.substr(6)] = std::atof(args[++i].c_str());
+    } else if (a.rfind("--min-", 0) == 0 && i + 1 < args.size()) {
+      o.minimums[a.substr(6)] = std::atof(args[++i].c_str());
+    } else if (a == "--fit" && i + 2 < args.size()) {
+      o.fit0 = std::atof(args[++i].c_str());
+      o.fit1 = std::atof(args[++i].c_str());
+    } else if (a == "--from" && i + 1 < args.size()) {
+      o.from = std::atof(args[++i].c_str());
     } else {
       return usage();
     }
   }
-  const std::set<std::string> known = {"sod",    "sedov", "noh", "gresho", "kelvin_helmholtz",
-                                       "mixing", "blob"};
+  const std::set<std::string> known = {"sod",
+                                       "sedov",
+                                       "noh",
+                                       "gresho",
+                                       "kelvin_helmholtz",
+                                       "mixing",
+                                       "blob",
+                                       "sanity",
+                                       "pressure_equilibrium",
+                                       "scatter",
+                                       "energy_drift"};
   if (!known.count(o.problem)) return usage();
+  failed = false;
+  metrics.clear();
   try {
     run_check(o);
   } catch (const std::exception& e) {
@@ -397,6 +626,36 @@ int main(int argc, char** argv) {
     return 1;
   }
   return failed ? 1 : 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) return usage();
+  if (std::string(argv[1]) == "convergence" || std::string(argv[1]) == "compare") {
+    try {
+      const int rc = std::string(argv[1]) == "convergence" ? check_convergence(argc, argv)
+                                                           : check_compare(argc, argv);
+      return rc == 2 ? usage() : rc;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sphs_validate: error: %s\n", e.what());
+      return 1;
+    }
+  }
+  // Checks separated by --and run one after the other; the exit status is the
+  // worst of them (every check runs, so a log shows all the numbers).
+  int rc = 0;
+  std::vector<std::string> args;
+  for (int i = 1; i <= argc; ++i) {
+    if (i == argc || std::string(argv[i]) == "--and") {
+      if (rc == 2) break;
+      std::printf("=== %s\n", args.empty() ? "" : args[0].c_str());
+      rc = std::max(rc, run_one(args));
+      args.clear();
+    } else {
+      args.emplace_back(argv[i]);
+    }
+  }
+  return rc;
 }
 
 namespace {
@@ -415,6 +674,14 @@ void run_check(const Options& o) {
     check_kelvin_helmholtz(o, true);
   else if (o.problem == "blob")
     check_blob(o);
+  else if (o.problem == "sanity")
+    check_sanity(o);
+  else if (o.problem == "pressure_equilibrium")
+    check_pressure_equilibrium(o);
+  else if (o.problem == "scatter")
+    check_scatter(o);
+  else if (o.problem == "energy_drift")
+    check_energy_drift(o);
   else
     throw std::runtime_error("unknown problem " + o.problem);
 }
