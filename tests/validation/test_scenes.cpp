@@ -198,6 +198,33 @@ TEST(ValidationScenes, BlobCloudAndWind) {
                 1.0, 1e-12);
 }
 
+TEST(ValidationScenes, ContactSquareInPressureEquilibrium) {
+  SKIP_UNLESS_REGISTERED("contact_2d");
+  // Equal spacing (default): 32^2 - 16^2 outer points, a 16^2 square; mass ratio
+  // = density ratio 1000; total mass 0.75 * 1 + 0.25 * 1000.
+  for (const auto& [ratio, n_in, mass_ratio] :
+       {std::tuple{1.0, 256u, 1000.0}, std::tuple{4.0, 4096u, 1000.0 / 16.0}}) {
+    const InitialConditions ic =
+        make("contact_2d", 2, 32, {{"Scene:spacing_ratio", std::to_string(ratio)}});
+    const Totals t = totals(ic);
+    EXPECT_TRUE(t.inside);
+    EXPECT_EQ(t.duplicates, 0u);
+    ASSERT_EQ(ic.gas.size(), 768u + n_in);
+    EXPECT_NEAR(t.mass, 0.75 + 250.0, 1e-9);
+    const double m_out = ic.gas.at(Field::mass, 0);
+    const double m_in = ic.gas.at(Field::mass, ic.gas.size() - 1);
+    EXPECT_NEAR(m_in / m_out, mass_ratio, 1e-9 * mass_ratio);
+    for (std::size_t i = 0; i < ic.gas.size(); ++i) {
+      const double x = ic.gas.at(Field::position, i, 0), y = ic.gas.at(Field::position, i, 1);
+      const bool in = x >= 0.25 && x < 0.75 && y >= 0.25 && y < 0.75;
+      EXPECT_EQ(ic.gas.at(Field::density, i), in ? 1000.0 : 1.0);
+      // Pressure equilibrium: A rho^gamma = P = 1 in both phases.
+      EXPECT_NEAR(ic.gas.at(Field::entropy, i) * std::pow(ic.gas.at(Field::density, i), gamma_53),
+                  1.0, 1e-12);
+    }
+  }
+}
+
 TEST(ValidationScenes, GlassRandomStartIsReproducible) {
   SKIP_UNLESS_REGISTERED("glass");
   const InitialConditions a = make("glass", 2, 16), b = make("glass", 2, 16);
