@@ -110,6 +110,9 @@ std::vector<ParameterSpec> builtin_parameters() {
       bool_key("SPH", "conductivity", true, "entropy (thermal energy) dissipation"),
       bool_key("SPH", "mass_dissipation", true,
                "SPHS multimass dissipation (Read & Hayfield 2012 eq. 36)"),
+      bool_key("SPH", "weighted_density", false,
+               "SPHS: OSPH's entropy-weighted density (physics.md 3.4) instead of the standard "
+               "one (decision 11.1)"),
       real_key("SPH", "acceleration_criterion", 0, "",
                "time-step criterion dt = C sqrt(H/|a|); 0 = off")
           .at_least(0),

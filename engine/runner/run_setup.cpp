@@ -79,6 +79,7 @@ SchemeChoice scheme_choice(const Parameters& p, int dimension) {
   c.sphs.decay = p.get_double("SPH", "alpha_decay");
   c.sphs.entropy_dissipation = p.get_bool("SPH", "conductivity");
   c.sphs.mass_dissipation = p.get_bool("SPH", "mass_dissipation");
+  c.sphs.weighted_density = p.get_bool("SPH", "weighted_density");
   if (!find_kernel(c.kernel))
     throw InputError(p.message("SPH", "kernel", "unknown kernel (one of " + kernel_names() + ")"));
   return c;
