@@ -22,6 +22,7 @@
 #include "hydro/common/hydro_view.hpp"
 #include "hydro/common/monaghan_viscosity.hpp"
 #include "hydro/loops.hpp"
+#include "kernels/constexpr_math.hpp"
 #include "kernels/kernel.hpp"
 #include "particles/particle_data.hpp"
 #include "timestep/timestep.hpp"
@@ -87,10 +88,22 @@ class ClassicScheme {
   void finish(DensityLoop, ParticleData& p, std::size_t i) const {
     const double rho = p.at(Field::density, i);
     const double H = p.at(Field::smoothing_length, i);
-    // physics.md 3.3 [V-code SWIFT Gadget2 hydro.h]: f = 1/(1 + H rho_dh/(nu rho)),
-    // guarded like SWIFT when the term approaches -1 (a particle alone in its kernel).
-    const double term = rho > 0.0 ? H * p.at(Field::density_dh, i) / (Dim * rho) : 0.0;
-    p.at(Field::grad_h_factor, i) = term > -0.9999 ? 1.0 / (1.0 + term) : 1.0;
+    // Grad-h term for H fixed by the weighted neighbour NUMBER N_i (decision 11.11),
+    // not by the mass in the kernel: varying x_k moves H_i by dH_i = -(H_i/(nu n_i))
+    // dn_i / (1 + (H_i/(nu n_i)) dn_i/dH_i) with n_i = sum_j W_ij, so
+    //   d rho_i / dx = sum_j (m_j - psi_i) grad W_ij(H_i),  psi_i = V_nu H^nu rho_dh / (dN/dH)
+    // and the Lagrangian force has f_ij = 1 - psi_i/m_j (Hopkins 2013, MNRAS 428, 2840,
+    // eqs. 7-8 with number weights). The column grad_h_factor holds psi_i. For equal
+    // masses 1 - psi/m = 1/(1 + H rho_dh/(nu rho)) = 1/Omega (physics.md 3.3, SWIFT's
+    // Gadget2 f); with the mass-based f, unequal masses do not conserve energy (1:10
+    // contact: -2% in t = 0.5 at a fixed small step; docs/stability.md). The term is
+    // dropped (psi = 0, f = 1) where Omega approaches 0, SWIFT's guard for a particle
+    // alone in its kernel: H dN/dH / (nu N) = Omega for equal masses.
+    const double N = p.at(Field::weighted_neighbours, i);
+    const double dN_dH = p.at(Field::weighted_neighbours_dh, i);
+    const double omega = N > 0.0 ? H * dN_dH / (Dim * N) : 0.0;
+    const double VHnu = kernels::unit_ball_volume<Dim>() * kernels::ipow(H, Dim);
+    p.at(Field::grad_h_factor, i) = omega > 1e-4 ? VHnu * p.at(Field::density_dh, i) / dN_dH : 0.0;
     const double P = eos_.pressure_from_entropy(rho, p.at(Field::entropy, i));
     p.at(Field::pressure, i) = P;
     p.at(Field::sound_speed, i) = rho > 0.0 ? eos_.sound_speed(rho, P) : 0.0;
@@ -137,9 +150,10 @@ class ClassicScheme {
     w *= inv_r;  // w_ij = v_ij . r_hat_ij
     const double mj = v.m[j];
     const double rhoi = v.rho[i], rhoj = v.rho[j];
-    // physics.md 4.2 (Springel & Hernquist 2002 eq. 13 form).
-    const double pressure =
-        v.f_gradh[i] * v.P[i] / (rhoi * rhoi) * dWi + v.f_gradh[j] * v.P[j] / (rhoj * rhoj) * dWj;
+    // physics.md 4.2 (Springel & Hernquist 2002 eq. 13 form) with the number-based
+    // grad-h factors f_ij = 1 - psi_i/m_j, f_ji = 1 - psi_j/m_i (see the density finish).
+    const double fij = 1.0 - v.f_gradh[i] / mj, fji = 1.0 - v.f_gradh[j] / v.m[i];
+    const double pressure = fij * v.P[i] / (rhoi * rhoi) * dWi + fji * v.P[j] / (rhoj * rhoj) * dWj;
     const double Pi = hydro::MonaghanViscosity::pi_ij(v, i, j, w, params_.beta);
     const double coeff = mj * (pressure + Pi * dWbar) * inv_r;
     for (int d = 0; d < Dim; ++d) s.a[d] -= coeff * g.dx[d];

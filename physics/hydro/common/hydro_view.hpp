@@ -23,7 +23,7 @@ struct HydroView {
   double* n_w;        // weighted neighbour number V_nu H^nu sum_j W
   double* n_w_dh;     // its H-derivative
   double* rho_dh;     // d rho / dH (classic grad-h)
-  double* f_gradh;    // f = 1/Omega (classic grad-h)
+  double* f_gradh;    // classic grad-h psi_i (f_ij = 1 - psi_i/m_j; 1/Omega for equal masses)
   double* y_sum;      // OSPH weighted sum sum_j m_j A_j^(1/gamma) W_ij
   double* div_v;      // velocity divergence
   double* curl_v[3];  // velocity curl
