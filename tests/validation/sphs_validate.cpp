@@ -562,6 +562,7 @@ int check_compare(int argc, char** argv) {
     value[k] = metrics[metric];
   }
   failed = false;  // the per-run thresholds do not apply here
+  std::printf("(the per-run FAIL marks above are informational; compare asserts the ratio)\n");
   const double ratio = value[1] / value[0];
   const bool ok = value[1] >= factor * value[0];
   std::printf("%s_ratio_%s_over_%s: %.4g%s\n", metric.c_str(), label[1].c_str(), label[0].c_str(),
