@@ -124,6 +124,9 @@ std::vector<ParameterSpec> builtin_parameters() {
                "(removes HOCT4's 0.75-3.3% density bias)"),
       bool_key("SPH", "mass_dissipation", true,
                "SPHS multimass dissipation (Read & Hayfield 2012 eq. 36)"),
+      bool_key("SPH", "weighted_density", false,
+               "SPHS: OSPH's entropy-weighted density (physics.md 3.4) instead of the standard "
+               "one (decision 11.1)"),
       real_key("SPH", "acceleration_criterion", 0, "",
                "time-step criterion dt = C sqrt(H/|a|); 0 = off")
           .at_least(0),

@@ -79,6 +79,7 @@ SchemeChoice scheme_choice(const Parameters& p, int dimension) {
   c.sphs.energy_consistent = p.get_string("SPH", "thermal_equation") == "energy_consistent";
   c.sphs.mass_dissipation = p.get_bool("SPH", "mass_dissipation");
   c.sphs.density_self_correction = p.get_bool("SPH", "density_self_correction");
+  c.sphs.weighted_density = p.get_bool("SPH", "weighted_density");
   if (!find_kernel(c.kernel))
     throw InputError(p.message("SPH", "kernel", "unknown kernel (one of " + kernel_names() + ")"));
   return c;

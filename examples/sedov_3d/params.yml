@@ -13,7 +13,7 @@ EoS:
   gamma: 1.6666666666666667
 TimeIntegration:
   time_end: 0.05
-  dt_max: 1e-3
+  dt_max: 2.5e-4   # 1% energy needs it in the first blast steps (1e-3: 1.5%)
 Snapshots:
   basename: sedov_3d
   subdir: output
