@@ -282,6 +282,11 @@ int command_run(const Parameters& params, const RunOptions& options) {
 
   StepLog log(tl.time_begin, tl.time_end);
   log.header();
+  // Cost of the run (issue 6): summed over the steps only, so that start-up,
+  // snapshots and statistics do not blur what one update of the hydro costs.
+  std::size_t updates = 0;
+  double step_wall = 0.0;
+  LoopCounts counts;
   for (;;) {
     const double horizon = sim->finished() ? sim->time() : sim->next_time();
     while (next_snap < snap_times.size() && snap_times[next_snap] <= horizon * (1 + 1e-14)) {
@@ -300,6 +305,9 @@ int command_run(const Parameters& params, const RunOptions& options) {
     if (sim->finished()) break;
     if (s.max_steps >= 0 && sim->steps_done() >= s.max_steps) break;
     const StepReport r = sim->step();
+    updates += r.active;
+    step_wall += r.wall_seconds;
+    counts += r.counts;
     StepInfo info;
     info.step = r.step;
     info.time = r.time;
@@ -316,6 +324,18 @@ int command_run(const Parameters& params, const RunOptions& options) {
   spdlog::info("{} steps, {} rebuilds; time in task bodies {:.3f} s, scheduler overhead {:.3f} s",
                sim->steps_done(), sim->rebuild_count(), rs.total_busy_ns() * 1e-9,
                rs.total_overhead_ns() * 1e-9);
+  // Per update and per interaction (all loops), and the same per core, so that a
+  // user sees the speed/accuracy trade of a choice of scheme, kernel and
+  // neighbour number in their own runs (bench/trade measures it over a grid).
+  const double threads = sim->threads();
+  const double per_update = updates > 0 ? step_wall / double(updates) : 0.0;
+  const double per_interaction =
+      counts.interactions > 0 ? step_wall / double(counts.interactions) : 0.0;
+  spdlog::info(
+      "cost: {} particle updates, {} interactions ({} candidates) in {:.6g} s of steps on {} "
+      "threads: {:.4g} us per update ({:.4g} core-us), {:.4g} ns per interaction ({:.4g} core-ns)",
+      updates, counts.interactions, counts.candidates, step_wall, sim->threads(), 1e6 * per_update,
+      1e6 * per_update * threads, 1e9 * per_interaction, 1e9 * per_interaction * threads);
   return 0;
 }
 

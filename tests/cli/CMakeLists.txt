@@ -64,3 +64,9 @@ add_test(NAME cli.bad_inputs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py $<TARGET_FILE:sphs>
                  ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
 set_tests_properties(cli.bad_inputs PROPERTIES LABELS cli TIMEOUT 900)
+
+# The run summary's cost line (issue 6): present, positive, updates = sum of active per step.
+add_test(NAME cli.run_cost
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_cost.py $<TARGET_FILE:sphs>
+                 ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/run_cost)
+set_tests_properties(cli.run_cost PROPERTIES LABELS cli TIMEOUT 300)
