@@ -134,6 +134,10 @@ std::vector<ParameterSpec> builtin_parameters() {
       int_key(T, "limiter_factor", 4, "largest allowed ratio of neighbouring particles' time steps")
           .at_least(2),
       int_key(T, "max_steps", 0, "stop after this many steps; 0 = no limit").at_least(0),
+      real_key(T, "velocity_damping_time", 0, "internal time",
+               "tau of a velocity damping v <- v exp(-dt/tau) in every kick (glass "
+               "relaxation); 0 = off")
+          .at_least(0),
 
       // --- Snapshots --------------------------------------------------------------
       bool_key("Snapshots", "enable", true, "write snapshots"),

@@ -689,7 +689,23 @@ class Engine final : public Simulation {
     for_active(t, [&](std::size_t i) {
       const double dt = 0.5 * double(ti_end_[i] - p_->ti_begin()[i]) * time_base_;
       kick<Dim>(scheme_, *p_, i, dt);
+      damp(i, dt);
     });
+  }
+
+  // Velocity damping for glass relaxation (TimeIntegration:velocity_damping_time): after
+  // each kick of length dt, v_full and the predicted v shrink by exp(-dt/tau), so that a
+  // relaxing distribution loses its kinetic energy instead of oscillating about the glass.
+  // Applied in the kicks (not the drift) so that inactive particles' predictions stay
+  // those of plain leapfrog; a no-op for tau = 0.
+  void damp(std::size_t i, double dt) {
+    const double tau = settings_.time.velocity_damping_time;
+    if (!(tau > 0.0)) return;
+    const double f = std::exp(-dt / tau);
+    for (int d = 0; d < Dim; ++d) {
+      p_->at(Field::velocity_full, i, d) *= f;
+      p_->at(Field::velocity, i, d) *= f;
+    }
   }
 
   void timestep_cell(int t) {
@@ -802,6 +818,7 @@ class Engine final : public Simulation {
         p.wakeup()[i] = 0;
         ti_end_[i] = ti_current_ + step_of_bin(bin);
         kick<Dim>(scheme_, p, i, 0.5 * double(step_of_bin(bin)) * time_base_);
+        damp(i, 0.5 * double(step_of_bin(bin)) * time_base_);
       } else if (lim && cell_limiter_[static_cast<std::size_t>(t)] &&
                  limited_bin_[i] > p.time_bin()[i]) {
         wake_up(p, i, limited_bin_[i]);

@@ -37,6 +37,9 @@ struct TimeLineSettings {
   // C_acc of dt <= C_acc sqrt(H/|a|) (SPH:acceleration_criterion; 0 = off): needed once
   // accelerations are not only hydrodynamic (physics.md 7.2).
   double acceleration_criterion = 0.0;
+  // tau of the velocity damping v <- v exp(-dt/tau) applied in every kick (TimeIntegration:
+  // velocity_damping_time; 0 = off): removes the kinetic energy while a glass relaxes.
+  double velocity_damping_time = 0.0;
 };
 
 struct EngineSettings {

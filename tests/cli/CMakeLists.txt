@@ -70,3 +70,10 @@ add_test(NAME cli.run_cost
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_cost.py $<TARGET_FILE:sphs>
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/run_cost)
 set_tests_properties(cli.run_cost PROPERTIES LABELS cli TIMEOUT 300)
+
+# The glass example relaxes (issue 6): TimeIntegration:velocity_damping_time in the kicks.
+add_test(NAME cli.glass_relaxation
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/glass_relaxation.py
+                 $<TARGET_FILE:sphs> ${PROJECT_SOURCE_DIR}/examples
+                 ${CMAKE_CURRENT_BINARY_DIR}/glass_relaxation)
+set_tests_properties(cli.glass_relaxation PROPERTIES LABELS cli TIMEOUT 600)
