@@ -5,6 +5,7 @@
 //
 //   sphs_validate sod    SNAPSHOT|DIR [--max-l1-density 0.01]
 //   sphs_validate sedov  SNAPSHOT|DIR [--max-radius-error 0.03] [--max-energy-error 0.01]
+//                        [--max-l1-density-profile X]
 //   sphs_validate noh    SNAPSHOT|DIR [--max-density-error 0.15]
 //   sphs_validate gresho SNAPSHOT|DIR [--max-l1 X]
 //   sphs_validate kelvin_helmholtz DIR [--fit T0 T1] [--max-growth-error 0.25]
@@ -177,7 +178,20 @@ void check_sedov(const Options& o) {
   const double expected = E + P0 / (gamma - 1.0) * std::pow(L, s.dimension);
   std::printf("time: %.6g\nparticles: %zu\nxi0: %.6f\nshock_radius: %.6g\n", s.time, s.count,
               sedov.xi0(), R);
+  // L1 of the density profile (issue 6's accuracy axis for Sedov): mean of
+  // |rho - rho_exact(r)| / rho0 over the particles inside 1.5 R, so that the
+  // undisturbed ambient gas, whose error is zero, does not dilute the measure;
+  // smoother in resolution than the binned peak position above.
+  double l1_profile = 0.0;
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < s.count; ++i) {
+    if (r[i] >= 1.5 * R) continue;
+    l1_profile += std::abs(rho[i] - sedov.at(r[i], s.time, E, rho0, P0).density);
+    ++inside;
+  }
+  l1_profile = inside > 0 ? l1_profile / (rho0 * static_cast<double>(inside)) : NAN;
   report("shock_radius_measured", R_measured);
+  report("L1_density_profile", l1_profile, limit(o, "l1-density-profile", NAN));
   report("shock_radius_error", std::abs(R_measured / R - 1.0), limit(o, "radius-error", 0.03));
   report("energy_error", std::abs(energy / expected - 1.0), limit(o, "energy-error", 0.01));
 }
