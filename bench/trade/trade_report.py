@@ -1,0 +1,436 @@
+"""Plots and docs/trade.md from the CSVs of bench/trade/results (trade.py calls
+write_report() last; `trade.py --report` redraws without running anything)."""
+import csv
+import datetime
+import math
+import re
+import subprocess
+from collections import defaultdict
+from pathlib import Path
+
+import trade as T
+
+SCHEME_COLOURS = {"classic": "tab:blue", "osph": "tab:orange", "sphs": "tab:green"}
+KERNEL_MARKERS = {"cubic": "o", "quintic": "s", "wendland_c2": "^", "wendland_c4": "v",
+                  "wendland_c6": "D", "hoct4": "*"}
+
+
+def ok_rows(rows, problem):
+    out = []
+    for r in rows:
+        if r["problem"] != problem or r["status"] != "ok":
+            continue
+        r = dict(r)
+        r["error_f"] = float(r["error"])
+        # CPU seconds (user + system of both threads): on the shared machine the wall
+        # time of a run depends on the other jobs more than on the run itself.
+        r["time_f"] = float(r["cpu_s"])
+        r["wall_f"] = float(r["wall_steps_s"])
+        out.append(r)
+    return out
+
+
+def pareto(rows):
+    """Rows on the lower-left front of (time, error), by increasing time."""
+    front, best = [], math.inf
+    for r in sorted(rows, key=lambda r: (r["time_f"], r["error_f"])):
+        if r["error_f"] < best:
+            front.append(r)
+            best = r["error_f"]
+    return front
+
+
+def setting(r):
+    return (f"{r['scheme']} / {r['kernel']} / N = {float(r['neighbours']):.4g} "
+            f"({float(r['factor']):g} x rec.) / {r['resolution']}")
+
+
+def plot_problem(problem, rows, front, path):
+    plt = T_plt()
+    fig, ax = plt.subplots(figsize=(7.0, 4.6))
+    sizes = {r: 14 + 16 * k for k, r in enumerate(T.PROBLEMS[problem]["resolutions"])}
+    for r in rows:
+        ax.scatter(r["time_f"], r["error_f"], s=sizes.get(int(r["resolution"]), 20),
+                   marker=KERNEL_MARKERS[r["kernel"]], color=SCHEME_COLOURS[r["scheme"]],
+                   alpha=0.75, linewidths=0)
+    ax.plot([r["time_f"] for r in front], [r["error_f"] for r in front], "-", color="k", lw=1.2,
+            drawstyle="steps-post", zorder=0, label="Pareto front")
+    ax.scatter([r["time_f"] for r in front], [r["error_f"] for r in front], s=90,
+               facecolors="none", edgecolors="k", linewidths=1.0)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("CPU time of the run, 2 threads [s]")
+    ax.set_ylabel(T.PROBLEMS[problem]["label"])
+    ax.set_title(f"{problem}: error against time ({len(rows)} runs)")
+    # Legends: colour = scheme, marker = kernel, size = resolution.
+    from matplotlib.lines import Line2D
+    handles = [Line2D([], [], ls="", marker="o", color=c, label=s)
+               for s, c in SCHEME_COLOURS.items()]
+    handles += [Line2D([], [], ls="", marker=m, color="grey", label=k)
+                for k, m in KERNEL_MARKERS.items()]
+    handles += [Line2D([], [], ls="-", color="k", label="front (circled)")]
+    ax.legend(handles=handles, fontsize=7, ncol=2, loc="best", framealpha=0.8,
+              title="size = resolution " + "/".join(map(str, sizes)), title_fontsize=7)
+    ax.grid(True, which="both", alpha=0.25)
+    fig.tight_layout()
+    fig.savefig(path, dpi=72)
+    plt.close(fig)
+
+
+def T_plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def nice_thresholds(lo, hi, count=4):
+    """Round numbers (1, 2, 5 x 10^k) between lo and hi, about `count` of them."""
+    values = []
+    for k in range(-8, 4):
+        for m in (1, 2, 5):
+            v = m * 10.0**k
+            if lo <= v <= hi:
+                values.append(v)
+    if len(values) > count:
+        step = (len(values) - 1) / (count - 1)
+        values = [values[round(i * step)] for i in range(count)]
+    return values
+
+
+def fmt(x, digits=3):
+    return f"{x:.{digits}g}"
+
+
+def problem_section(problem, rows_all, lines):
+    spec = T.PROBLEMS[problem]
+    rows = ok_rows(rows_all, problem)
+    bad = [r for r in rows_all if r["problem"] == problem and r["status"] != "ok"]
+    lines.append(f"## {problem}\n")
+    if not rows:
+        lines.append("No successful run in the CSV.\n")
+        return
+    front = pareto(rows)
+    png = T.FIGURES / f"pareto_{problem}.png"
+    plot_problem(problem, rows, front, png)
+    lines.append(f"Error: {spec['label']} (`sphs_validate {spec['checker']}` → `{spec['metric']}`)."
+                 f" Resolutions {', '.join(map(str, spec['resolutions']))}; "
+                 f"{len(rows)} runs ok, {len(bad)} failed.\n")
+    lines.append(f"![{problem} Pareto plot](trade/{png.name})\n")
+    lines.append("**Pareto front** (no measured setting is both faster and more accurate):\n")
+    lines.append("| scheme | kernel | N_H | x rec. | resolution | error | CPU [s] | wall of the "
+                 "steps [s] | core-µs/update | peak memory [MB] |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    for r in front:
+        lines.append(f"| {r['scheme']} | {r['kernel']} | {float(r['neighbours']):.4g} | "
+                     f"{float(r['factor']):g} | {r['resolution']} | {fmt(r['error_f'])} | "
+                     f"{fmt(r['time_f'])} | {fmt(r['wall_f'])} | "
+                     f"{fmt(1e6 * r['time_f'] / float(r['updates']))} | "
+                     f"{fmt(float(r['maxrss_mb']))} |")
+    lines.append("")
+    lo, hi = min(r["error_f"] for r in front), max(r["error_f"] for r in front)
+    lines.append("**Recommendations** (cheapest measured setting below an error):\n")
+    for x in nice_thresholds(lo, hi):
+        cheapest = min((r for r in rows if r["error_f"] <= x), key=lambda r: r["time_f"])
+        lines.append(f"- for {spec['metric']} below {x:g}: {setting(cheapest)} "
+                     f"({fmt(cheapest['time_f'])} CPU-s, error {fmt(cheapest['error_f'])})")
+    best = min(rows, key=lambda r: r["error_f"])
+    lines.append(f"- smallest error measured: {setting(best)} ({fmt(best['error_f'])}, "
+                 f"{fmt(best['time_f'])} CPU-s)\n")
+    # Scheme x kernel at the recommended N and the middle resolution.
+    mid = spec["resolutions"][1]
+    cell = {(r["scheme"], r["kernel"]): r for r in rows
+            if float(r["factor"]) == 1.0 and int(r["resolution"]) == mid}
+    if cell:
+        lines.append(f"Scheme × kernel at the recommended N_H, resolution {mid}: error / CPU "
+                     "[s]\n")
+        lines.append("| scheme | " + " | ".join(T.KERNELS) + " |")
+        lines.append("|---|" + "---|" * len(T.KERNELS))
+        for s in T.SCHEMES:
+            cells = []
+            for k in T.KERNELS:
+                r = cell.get((s, k))
+                cells.append(f"{fmt(r['error_f'])} / {fmt(r['time_f'], 2)}" if r else "–")
+            lines.append(f"| {s} | " + " | ".join(cells) + " |")
+        lines.append("")
+    # Neighbour trend at the middle resolution.
+    trend = defaultdict(dict)
+    for r in rows:
+        if int(r["resolution"]) == mid:
+            trend[(r["scheme"], r["kernel"])][float(r["factor"])] = r["error_f"]
+    full = {k: v for k, v in trend.items() if len(v) == len(T.FACTORS)}
+    if full:
+        better_low = sum(1 for v in full.values() if v[T.FACTORS[0]] < v[1.0])
+        better_high = sum(1 for v in full.values() if v[T.FACTORS[-1]] < v[1.0])
+        lines.append(f"Neighbour number at resolution {mid} ({len(full)} scheme/kernel pairs with "
+                     f"all three N): {T.FACTORS[-1]:g} x N_rec lowers the error in "
+                     f"{better_high}, {T.FACTORS[0]:g} x N_rec in {better_low}.\n")
+    if bad:
+        lines.append("Failed runs: " + "; ".join(
+            f"{r['scheme']}/{r['kernel']}/x{r['factor']}/{r['resolution']}: {r['status']}"
+            for r in bad[:12]) + (" ..." if len(bad) > 12 else "") + "\n")
+
+
+def pairing_section(lines):
+    rows = T.read_csv(T.RESULTS / "pairing.csv")
+    lines.append("## Pairing at the extremes\n")
+    if not rows:
+        lines.append("Not measured (run `trade.py --pairing`).\n")
+        return
+    r0 = rows[0]
+    lines.append(
+        f"A 2D glass ({r0['side']}² particles, random start, `examples/glass/params.yml` with its "
+        f"isothermal EoS and velocity damping) relaxed to t = {r0['t_end']} at 1, 1.5 and 2 times "
+        "each kernel's recommended 2D N_H. Entries: smallest nearest-neighbour separation / mean "
+        "spacing (1st percentile in brackets; a relaxed glass has ≈ 0.8–0.9, pairing shows as a "
+        "collapse towards 0) and std(ρ)/ρ.\n")
+    for scheme in T.PAIRING_SCHEMES:
+        sel = {(r["kernel"], float(r["factor"])): r for r in rows if r["scheme"] == scheme}
+        if not sel:
+            continue
+        lines.append(f"**{scheme}**\n")
+        lines.append("| kernel | " + " | ".join(f"{f:g} × N_rec" for f in T.PAIRING_FACTORS) +
+                     " | pairs from |")
+        lines.append("|---|" + "---|" * (len(T.PAIRING_FACTORS) + 1))
+        for k in T.KERNELS:
+            cells = []
+            # Pairing: more than 5 % of the particles have a neighbour closer than half a
+            # spacing (a relaxed glass has none).
+            paired = [f for f in T.PAIRING_FACTORS if (k, f) in sel and
+                      sel[(k, f)]["status"] == "ok" and float(sel[(k, f)]["paired_fraction"]) > 0.05]
+            for f in T.PAIRING_FACTORS:
+                r = sel.get((k, f))
+                if not r:
+                    cells.append("–")
+                elif r["status"] != "ok":
+                    cells.append(f"N={float(r['neighbours']):.3g}: {r['status']}")
+                else:
+                    cells.append(f"N={float(r['neighbours']):.3g}: **{r['min_separation']}** "
+                                 f"({r['p01_separation']}), {r['density_scatter']}")
+            onset = f"{paired[0]:g} × N_rec" if paired else "none up to 2 × N_rec"
+            lines.append(f"| {k} | " + " | ".join(cells) + f" | {onset} |")
+        lines.append("")
+    lines.append("'pairs from': the smallest factor at which more than 5 % of the particles have a "
+                 "neighbour closer than half the mean spacing.\n")
+
+
+def throughput_section(lines):
+    path = T.RESULTS / "throughput.csv"
+    lines.append("## Throughput (64³ lattice at rest)\n")
+    if not path.exists():
+        lines.append("Not measured (run `trade.py --throughput`).\n")
+        return
+    loops, steps = [], []
+    with open(path) as f:
+        head = f.readline().strip()
+        for row in csv.reader(f):
+            if row[0] == "loop":
+                loops.append(row)
+            elif row[0] == "step":
+                steps.append(row)
+    lines.append(f"`bench/throughput/bench_loops` ({head.lstrip('# ')}). Times are CPU time "
+                 "(getrusage): the machine is shared and wall-clock task durations include the "
+                 "time a thread waits for a core; a loop's CPU time is the step's CPU time on one "
+                 "thread times the loop's share of the step's task durations. Interactions per "
+                 "pass: the step's LoopCounts over the number of loop passes (on a lattice at rest "
+                 "every pass sees the same pairs). FLOP per interaction counted by hand (below); "
+                 "the peak is 208 GFLOP/s single precision per core, while sphs runs in double "
+                 "precision (whose peak is half of it).\n")
+    lines.append("| scheme/kernel/N | loop | CPU s per pass | interactions per pass | "
+                 "candidates / interactions | interactions/s/core | ns/interaction | "
+                 "FLOP/interaction | GFLOP/s | % of 208 GFLOP/s |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    for row in loops:
+        _, s, k, n, loop, secs, inter, cand = row[:8]
+        secs, inter, cand = float(secs), float(inter), float(cand)
+        rate = inter / secs
+        fl = T.FLOPS.get((s, k), {}).get(loop)
+        gf = f"{rate * fl / 1e9:.3g}" if fl else "–"
+        pc = f"{100 * rate * fl / T.PEAK_SP_PER_CORE:.2g}" if fl else "–"
+        lines.append(f"| {s}/{k}/{n} | {loop} | {secs:.3g} | {inter:.3g} | {cand / inter:.2f} | "
+                     f"{rate:.3g} | {1e9 / rate:.3g} | {fl or '–'} | {gf} | {pc} |")
+    lines.append("")
+    lines.append("| scheme/kernel/N | threads | CPU s/step | wall s/step | CPU µs/update/core | "
+                 "ratio to SWIFT | goal |")
+    lines.append("|---|---|---|---|---|---|---|")
+    for row in steps:
+        _, s, k, n, threads, wall, parts, inter, cand, cpu = row[:10]
+        threads, wall, parts, cpu = int(threads), float(wall), float(parts), float(cpu)
+        us = 1e6 * cpu / parts
+        if threads == 1:
+            ratio = f"{us / T.SWIFT_US_PER_UPDATE:.2f} × SWIFT's {T.SWIFT_US_PER_UPDATE} µs/update"
+        else:
+            ratio = (f"{cpu / threads / T.SWIFT_S_PER_STEP_2T:.2f} × SWIFT's "
+                     f"{T.SWIFT_S_PER_STEP_2T} s/step (CPU s / 2 against its wall)")
+        goal = T.GOALS_US.get((s, k))
+        g = (f"≤ {goal} µs: {'met' if us <= goal else f'{us / goal:.2f} × over'}"
+             if goal and threads == 1 else "")
+        lines.append(f"| {s}/{k}/{n} | {threads} | {cpu:.3g} | {wall:.3g} | {us:.3g} | {ratio} | "
+                     f"{g} |")
+    lines.append("")
+
+
+def vectorisation_section(lines):
+    path = T.RESULTS / "vectorisation.txt"
+    lines.append("## Vectorisation (GCC `-fopt-info-vec-optimized -fopt-info-vec-missed`)\n")
+    if not path.exists():
+        lines.append("Not measured (run `trade.py --vec`).\n")
+        return
+    groups, current, order = {}, None, []
+    for line in path.read_text().splitlines():
+        if line.startswith("# ") and "3D:" in line:
+            current = line[2:].split(":")[0]
+            groups[current] = defaultdict(lambda: {"optimized": [], "missed": []})
+            order.append(current)
+            continue
+        m = re.match(r"^(\S+):(\d+): (optimized|missed): (.*)$", line)
+        if m and current:
+            groups[current][(m.group(1), int(m.group(2)))][m.group(3)].append(m.group(4))
+    for name in order:
+        g = groups[name]
+        lines.append(f"**{name} (3D)**: the loops the vectoriser looked at in physics/hydro and "
+                     "physics/kernels (source line; verdict; GCC's first reason):\n")
+        lines.append("| source | code | verdict | reason |")
+        lines.append("|---|---|---|---|")
+        clobber = sorted({f"{f[f.index('physics/'):]}:{ln}" for (f, ln), msg in g.items()
+                          if any("clobbers memory" in x and "sqrt" in x for x in msg["missed"])})
+        for (file, ln), msg in sorted(g.items()):
+            loopy = [x for x in msg["optimized"] + msg["missed"] if "loop" in x]
+            if (not loopy and not msg["optimized"]) or "hydro_view.hpp" in file:
+                continue  # hydro_view: the per-call set-up of the column pointers
+            src = T.ROOT / file[file.index("physics/"):]
+            code = ""
+            try:
+                code = src.read_text().splitlines()[ln - 1].strip()[:70]
+            except (OSError, IndexError):
+                pass
+            code = code.replace("|", "\\|")
+            if any(x.startswith("loop vectorized") for x in msg["optimized"]):
+                verdict = "loop vectorised"
+            elif msg["optimized"]:
+                verdict = "straight-line (SLP) only"
+            else:
+                verdict = "not vectorised"
+            reason = ""
+            if verdict != "loop vectorised":
+                reasons = sorted({x.replace("not vectorized: ", "") for x in msg["missed"]
+                                  if x.startswith("not vectorized")})
+                reason = "; ".join(reasons)[:160].replace("|", "\\|")
+            lines.append(f"| {file[file.index('physics/'):]}:{ln} | `{code}` | {verdict} | "
+                         f"{reason} |")
+        lines.append("")
+        if clobber:
+            lines.append("`std::sqrt` kept as a call that may set errno (\"statement clobbers "
+                         "memory\"; the build has no `-fno-math-errno`) at: " +
+                         ", ".join(clobber) + ".\n")
+
+
+COST_EXAMPLE = None
+
+
+def write_report(mode, args):
+    rows = T.read_csv(T.RESULTS / "trade.csv")
+    rev = subprocess.run(["git", "-C", str(T.ROOT), "rev-parse", "--short", "HEAD"],
+                         capture_output=True, text=True).stdout.strip()
+    lines = ["# Speed against accuracy (issue 6)\n",
+             "Generated by `/usr/bin/python3 bench/trade/trade.py --all` (grids: "
+             + ", ".join(f"{p} `{m}`" for p, m in mode.items()) +
+             f") on {datetime.date.today()} at git {rev}; do not edit by hand — edit "
+             "bench/trade/trade_report.py and regenerate. Raw data: bench/trade/results/.\n"]
+    lines += INTRO
+    total = sum(float(r["wall_process_s"]) for r in rows if r.get("wall_process_s"))
+    lines.append(f"The grid in the CSV: {len(rows)} runs, {total / 60:.0f} min of wall time "
+                 "(processes, 2 threads).\n")
+    for problem in T.PROBLEMS:
+        problem_section(problem, rows, lines)
+    lines += COST_TEXT
+    pairing_section(lines)
+    throughput_section(lines)
+    lines += FLOP_TEXT
+    vectorisation_section(lines)
+    lines += VEC_TEXT
+    T.DOC.write_text("\n".join(lines) + "\n")
+    print(f"wrote {T.DOC}")
+
+
+INTRO = [
+    "## How it is measured\n",
+    "- **Problems**: Sod 1D (examples/sod_1d, to t = 0.2, L1 of the density per particle), "
+    "Gresho 2D (examples/gresho_2d, to **t = 0.5** rather than 1 to keep the grid affordable, "
+    "L1 of v_φ), Sedov 3D (examples/sedov_3d, to **t = 0.03**, L1 of the density against the "
+    "similarity solution over the particles inside 1.5 R_shock, divided by ρ0; the shock-radius "
+    "error is in the CSV's `extra` column). Errors by `tests/validation/sphs_validate`, the checker "
+    "of the validation runs.",
+    "- **Grid**: scheme (classic, osph, sphs) × kernel (all six) × neighbour number (0.75, 1 and "
+    "1.5 × the kernel's recommended N_H in the problem's dimension, physics.md 2.4: one η per "
+    "kernel, so e.g. cubic 4.3 / 15.1 / 48 and HOCT4 7.2 / 70 / 442 in 1D / 2D / 3D) × "
+    "resolution (Sod 100/200/400 left-state particles per unit length, Gresho 32/48/64², "
+    "Sedov 12/16/20³). The full product is 162 runs per problem. Sod 1D, at about a second a "
+    "run, gets all of it (`full`). Gresho and Sedov get the `quick` subset (36 runs each): "
+    "SPHS over kernel × N, and every scheme × kernel at the recommended N, both at the middle "
+    "resolution, plus the three schemes' usual settings (classic/cubic, osph/hoct4, "
+    "sphs/hoct4) at all three resolutions. The reason is cost: on the two cores shared by five "
+    "agents a Gresho 64² or Sedov 20³ run takes 10–100 CPU-s and up to ten times that in wall "
+    "time. The neighbour-number trend is a property of the kernel and estimator, and one "
+    "resolution shows it; the resolution trend matters at the settings one would use. "
+    "`trade.py --default` (90 runs per problem: every scheme × kernel at the recommended N on "
+    "all resolutions, plus the N below and above at the middle one) and `--full` extend the CSV "
+    "in place, because the grid is resumable.",
+    "- **Time**: the x axis of the plots and the fronts is the run's **CPU time** (user + "
+    "system of both threads, from wait4's rusage). While this was measured, other agents kept "
+    "the machine at a load of about 12 on 2 cores, so a run's wall time was 3–10 times its CPU "
+    "time and depended on what else was running. The wall time of the steps on 2 threads (the "
+    "`cost:` line of the run summary, without start-up and snapshot) and of the whole process "
+    "are in the CSV (`wall_steps_s`, `wall_process_s`) and in the front tables. **Memory**: the "
+    "process's peak resident set (ru_maxrss).",
+    "",
+]
+
+COST_TEXT = [
+    "## Cost in every run\n",
+    "`sphs run` ends with one line giving the run's cost (engine/runner/commands.cpp), e.g.\n",
+    "```\ncost: 1204800 particle updates, 212034000 interactions (512003000 candidates) in 3.2100 s "
+    "of steps on 2 threads: 2.664 us per update (5.329 core-us), 15.14 ns per interaction (30.28 "
+    "core-ns)\n```\n",
+    "Particle updates are the active particles summed over the steps, interactions the pairs "
+    "within reach summed over all loops and steps (LoopCounts), the time the steps' wall time. "
+    "tests/cli/run_cost.py checks that the line is there, that the numbers are positive and that "
+    "the updates equal the sum of the step log's active column.\n",
+]
+
+FLOP_TEXT = [
+    "**FLOP per interaction** (trade.py `FLOPS`, counted by hand from each loop's `interact()` at "
+    "the commit of this report, 3D): +, −, ×, ÷ and √ count 1 each; comparisons, min/max, "
+    "selects and negations 0; invariant expressions the compiler can share (ci + cj, the vij "
+    "differences) once. Every count includes the pair geometry of gather.hpp (3 sub, 3 mul, 3 add). "
+    "Kernel f, f′ as written: cubic f 8, f′ 5 (sharing 1 − q, ½ − q); HOCT4 f 15, f′ 11.",
+    "- classic/cubic density 69: geometry 9, √r and 1/H 2, kernel_values 24 (q, f, f′, C/H³, W, "
+    "dW/dr, dW/dH), ρ, n, dn/dH, dρ/dH sums 6, div v and curl v 28.",
+    "- classic/cubic force 88: geometry 10 (+ H_j²), √ and 1/r 2, dW/dr at H_i and H_j 28, W̄ 2, "
+    "w_ij 10, pressure term 9, Monaghan Π_ij 12, coefficient 4, acceleration 6, heating 3, "
+    "v_sig 2.",
+    "- sphs/hoct4 density 52: geometry 9, 2, kernel_values 37, sums 4.",
+    "- sphs/hoct4 gradient 226: geometry 9, 1/H and √ 2, W 21, ω_j = m_j/ρ_j W 2, ξ 3, quadratic "
+    "basis 6, 10 + 55 × 2 (moments) + 30 × 2 + 3 (right-hand sides) = 183.",
+    "- sphs/hoct4 force 141: geometry 10, 2, K_ij (two dW/dr) 44, v_ij, w, v² 16, ρ̄, ᾱ, γ−1 5, "
+    "Π_ij 6, coefficient 7, acceleration 6, heating 5, conduction (v_p, L, D, P/ρ, rate) 14, "
+    "mass dissipation (pair-mean frame) 23, sums and v_sig 3. On the lattice at rest w = 0, so "
+    "the Π_ij branch (11) is not taken: the measured rate uses 130.",
+    "- osph: not counted.\n",
+]
+
+VEC_TEXT = [
+    "**Reading the report.** The inner j loop of `gather_ranges` (gather.hpp, `for (j ...)`) is "
+    "where the time goes, and it is not vectorised in either instance: GCC reports control flow "
+    "in the loop (the `r2 < reach2` test around the scheme's `interact()`, which it cannot "
+    "if-convert with the sums behind it) or, where the scheme's own loops are inlined into it "
+    "(the SPHS gradient), a loop nest it does not handle. So every pair is processed one at a "
+    "time in scalar double precision, which is why the fraction of peak in the throughput table "
+    "is a few per cent at most. Inside `interact()` the short loops over `Dim` are unrolled; the "
+    "SPHS gradient's moment accumulation (the `q` loop over the 55 fit moments) and the `add()` "
+    "loops are vectorised, and so is the elimination of the fit (quadratic_fit.hpp) in the "
+    "gradient finish. `std::sqrt` stays a call that may set errno, which blocks the vectoriser "
+    "at every √r (list above). What would let the pair arithmetic vectorise: gathering the "
+    "neighbours within reach into a contiguous, branch-free batch first (the separate speed work "
+    "of issue 6) and `-fno-math-errno`.\n",
+]
