@@ -203,7 +203,8 @@ void check_sedov(const Options& o) {
   // L1 of the density profile (issue 6's accuracy axis for Sedov): mean of
   // |rho - rho_exact(r)| / rho0 over the particles inside 1.5 R, so that the
   // undisturbed ambient gas, whose error is zero, does not dilute the measure;
-  // smoother in resolution than the binned peak position above.
+  // smoother in resolution than the shock position above.
+  const auto& rho = s.field("Density");
   double l1_profile = 0.0;
   std::size_t inside = 0;
   for (std::size_t i = 0; i < s.count; ++i) {
