@@ -30,6 +30,11 @@ endif()
 # Warnings and optimisation flags shared by every target of ours.
 add_library(sphs_options INTERFACE)
 target_compile_options(sphs_options INTERFACE -Wall -Wextra -Wpedantic)
+# Value-preserving optimisation (issue 6): sqrt without the errno branch, whose
+# possible libm call also stops loads being hoisted out of the pair loops, and
+# if-conversion of floating-point code (sphs never traps on FP exceptions).
+# Neither changes any result; -ffast-math-style reassociation is NOT used.
+target_compile_options(sphs_options INTERFACE -fno-math-errno -fno-trapping-math)
 if(SPHS_NATIVE)
   target_compile_options(sphs_options INTERFACE -march=native)
 endif()

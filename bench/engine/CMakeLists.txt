@@ -2,3 +2,8 @@
 # SPHS/HOCT4/442. Run: build/bench/engine/bench_engine [--side 64] [--steps 3]
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE sphs_engine_instances)
+# Neighbour loops alone (space + gather_ranges, no task graph), thread CPU time
+# per loop and an in-process A/B against the naive traversal:
+# build/bench/engine/bench_loops [--side 48] [--only classic|sphs] [--naive]
+add_executable(bench_loops bench_loops.cpp)
+target_link_libraries(bench_loops PRIVATE sphs_space sphs_physics sphs_options)

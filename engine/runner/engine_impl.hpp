@@ -63,6 +63,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
@@ -585,10 +586,18 @@ class Engine final : public Simulation {
 
   template <class Loop, class IsActive>
   LoopCounts gather_interaction(Loop loop, const Interaction& in, IsActive&& active) {
-    // Block pairs come grouped by target block (Space::walk_blocks descends the
-    // target first); one gather call per target block with all its source
-    // blocks (adjacent ones merged), so each particle adds its sums once per
-    // interaction instead of once per block pair.
+    return gather_interaction(scheme_, loop, in, std::forward<IsActive>(active));
+  }
+
+  // Block pairs come grouped by target block (Space::walk_blocks descends the
+  // target first); one gather call per target block with all its source
+  // blocks (adjacent ones merged), so each particle adds its sums once per
+  // interaction instead of once per block pair, and gather_ranges packs the
+  // sources once for all targets of the block. Ops: the scheme, or the
+  // limiter's gather.
+  template <class Ops, class Loop, class IsActive>
+  LoopCounts gather_interaction(const Ops& ops, Loop loop, const Interaction& in,
+                                IsActive&& active) {
     LoopCounts counts;
     const auto pairs = space_.block_pairs(in);
     std::vector<SourceRange>& sources = source_scratch();
@@ -602,8 +611,8 @@ class Engine final : public Simulation {
         else
           sources.push_back({b.begin, b.end});
       }
-      counts += gather_ranges<Dim>(scheme_, loop, *p_, a.begin, a.end, sources.data(),
-                                   sources.size(), in.shift.data(), active);
+      counts += gather_ranges<Dim>(ops, loop, *p_, a.begin, a.end, sources.data(), sources.size(),
+                                   in.shift.data(), active);
     }
     return counts;
   }
@@ -771,12 +780,7 @@ class Engine final : public Simulation {
         // the current bins of inactive neighbours count as well.
         if (!cell_active_[static_cast<std::size_t>(t)]) continue;
       }
-      for (const BlockPair& bp : space_.block_pairs(in)) {
-        const Cell& a = space_.cell(static_cast<int>(bp.a));
-        const Cell& b = space_.cell(static_cast<int>(bp.b));
-        gather_range<Dim>(ops, LimiterLoop{}, *p_, a.begin, a.end, b.begin, b.end, in.shift.data(),
-                          all);
-      }
+      gather_interaction(ops, LimiterLoop{}, in, all);
     }
     const time_bin_t* bin = p_->time_bin();
     for (std::size_t i = c.begin; i < c.end; ++i) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string_view>
 
 namespace sphs {
@@ -34,6 +35,23 @@ struct ForceLoop {
 struct PairGeometry {
   double dx[3];  // x_i - x_j (components beyond the dimension are zero)
   double r2;     // |dx|^2; exactly 0 for i == j
+};
+
+// The neighbours of one target particle i found by one gather call, in source
+// order, for schemes that take them in one batch: a scheme may provide
+//   interact_batch(loop, view, i, const NeighbourList&, sums)
+// next to interact(); gather_ranges then calls it once per target and call
+// instead of interact() once per pair (SPHS's gradient loop: its 85 fit sums
+// are accumulated across neighbours in SIMD lanes). Entry t is particle j(t)
+// at x_i - x_j(image) = (dx[0][t], dx[1][t], dx[2][t]) (zero beyond the
+// dimension), r^2 = r2[t]; the arrays stay valid during the call only.
+struct NeighbourList {
+  std::size_t count = 0;
+  const std::uint32_t* near = nullptr;  // packed entry of neighbour t
+  const std::size_t* index = nullptr;   // particle index of packed entry k
+  const double* r2 = nullptr;
+  const double* dx[3] = {nullptr, nullptr, nullptr};
+  std::size_t j(std::size_t t) const { return index[near[t]]; }
 };
 
 // What one call of gather_range did, for cost accounting (issue 6).

@@ -67,6 +67,39 @@ struct QuadraticFit {
     }
   }
 
+  // Batched accumulation of the normal matrix and right-hand sides over the
+  // neighbours t of one particle (hydro/loops.hpp NeighbourList):
+  //   M[upper(p, q)] += sum_t omega_t phi_p(t) phi_q(t),
+  //   b[c * terms + p] += sum_t omega_t phi_p(t) dv_c(t).
+  // Inputs are structure-of-arrays, phi[p * stride + t], dv[c * stride + t],
+  // omega[t], zero-padded to a multiple of `lanes`. Each sum over t is kept in
+  // `lanes` interleaved partial sums (one SIMD register; vectorised without
+  // reassociation), added in a fixed order at the end: deterministic, and equal
+  // to the pair-by-pair sum to rounding.
+  static constexpr std::size_t lanes = 8;
+  static void accumulate(std::size_t m_padded, std::size_t stride, const double* omega,
+                         const double* phi, const double* dv, double* M, double* b) {
+    for (int p = 0; p < terms; ++p) {
+      double acc[terms + Dim][lanes] = {};
+      const double* phi_p = phi + p * stride;
+      for (std::size_t t = 0; t < m_padded; t += lanes) {
+        double wp[lanes];
+        for (std::size_t l = 0; l < lanes; ++l) wp[l] = omega[t + l] * phi_p[t + l];
+        for (int q = p; q < terms; ++q)
+          for (std::size_t l = 0; l < lanes; ++l) acc[q][l] += wp[l] * phi[q * stride + t + l];
+        for (int c = 0; c < Dim; ++c)
+          for (std::size_t l = 0; l < lanes; ++l)
+            acc[terms + c][l] += wp[l] * dv[c * stride + t + l];
+      }
+      auto total = [](const double* a) {
+        static_assert(lanes == 8);
+        return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+      };
+      for (int q = p; q < terms; ++q) M[upper(p, q)] += total(acc[q]);
+      for (int c = 0; c < Dim; ++c) b[c * terms + p] += total(acc[terms + c]);
+    }
+  }
+
   struct Result {
     double gradient[3][3] = {};  // d v_c / d x_b, [c][b]
     double grad_div[3] = {};     // d(div v)/d x_a

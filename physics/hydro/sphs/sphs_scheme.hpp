@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string_view>
+#include <vector>
 
 #include "eos/equation_of_state.hpp"
 #include "hydro/common/density_sums.hpp"
@@ -168,6 +169,49 @@ class SphsScheme {
       for (int q = p; q < Fit::terms; ++q) s.M[Fit::upper(p, q)] += wp * phi[q];
       for (int c = 0; c < Dim; ++c) s.b[c * Fit::terms + p] += wp * (v.v[c][j] - v.v[c][i]);
     }
+  }
+  // The same sums as interact(GradientLoop) over all neighbours of one gather
+  // call at once (hydro/loops.hpp NeighbourList): weights and basis first, then
+  // Fit::accumulate sums every moment across neighbours in SIMD lanes instead
+  // of updating 85 sums pair by pair (issue 6).
+  static constexpr std::size_t batch_minimum = 32;
+  void interact_batch(GradientLoop, View& v, std::size_t i, const NeighbourList& nb,
+                      GradientSums& s) const {
+    constexpr std::size_t L = Fit::lanes;
+    const std::size_t m = nb.count, stride = (m + L - 1) / L * L;
+    // Few neighbours (a corner of a cell pair): the lane sums' set-up and
+    // final reduction would cost more than they save.
+    if (m < batch_minimum) {
+      for (std::size_t t = 0; t < m; ++t) {
+        const PairGeometry g{{nb.dx[0][t], nb.dx[1][t], nb.dx[2][t]}, nb.r2[t]};
+        interact(GradientLoop{}, v, i, nb.j(t), g, s);
+      }
+      return;
+    }
+    thread_local std::vector<double> buffer;
+    if (buffer.size() < stride * (1 + Fit::terms + Dim))
+      buffer.resize(stride * (1 + Fit::terms + Dim));
+    double* omega = buffer.data();
+    double* phi = omega + stride;
+    double* dv = phi + stride * Fit::terms;
+    const double Hi = v.H[i];
+    const double inv_H = 1.0 / Hi;
+    for (std::size_t t = 0; t < m; ++t) {
+      const std::size_t j = nb.j(t);
+      omega[t] = v.m[j] / v.rho[j] * kernel_W<Dim, K>(std::sqrt(nb.r2[t]), Hi);
+      double xi[3] = {0.0, 0.0, 0.0};
+      for (int d = 0; d < Dim; ++d) xi[d] = -nb.dx[d][t] * inv_H;  // (x_j - x_i)/H_i
+      double ph[Fit::terms];
+      Fit::basis(xi, ph);
+      for (int p = 0; p < Fit::terms; ++p) phi[p * stride + t] = ph[p];
+      for (int c = 0; c < Dim; ++c) dv[c * stride + t] = v.v[c][j] - v.v[c][i];
+    }
+    for (std::size_t t = m; t < stride; ++t) {  // padding: zero weight
+      omega[t] = 0.0;
+      for (int p = 0; p < Fit::terms; ++p) phi[p * stride + t] = 0.0;
+      for (int c = 0; c < Dim; ++c) dv[c * stride + t] = 0.0;
+    }
+    Fit::accumulate(stride, stride, omega, phi, dv, s.M, s.b);
   }
   void add(GradientLoop, View& v, std::size_t i, const GradientSums& s) const {
     double* M = v.moments_block + i * moment_stride;
