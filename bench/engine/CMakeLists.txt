@@ -4,6 +4,6 @@ add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE sphs_engine_instances)
 # Neighbour loops alone (space + gather_ranges, no task graph), thread CPU time
 # per loop and an in-process A/B against the naive traversal:
-# build/bench/engine/bench_loops [--side 48] [--only classic|sphs] [--naive]
-add_executable(bench_loops bench_loops.cpp)
-target_link_libraries(bench_loops PRIVATE sphs_space sphs_physics sphs_options)
+# build/bench/engine/bench_gather_ab [--side 48] [--only classic|sphs] [--naive]
+add_executable(bench_gather_ab bench_gather_ab.cpp)
+target_link_libraries(bench_gather_ab PRIVATE sphs_space sphs_physics sphs_options)

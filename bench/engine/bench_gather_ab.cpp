@@ -7,7 +7,7 @@
 // gather_detail::gather_ranges_naive in the same process for an A/B ratio that
 // the machine's noise cannot fake.
 //
-//   bench_loops [--side N] [--reps R] [--only classic|sphs] [--block B] [--split S] [--naive]
+//   bench_gather_ab [--side N] [--reps R] [--only classic|sphs] [--block B] [--split S] [--naive]
 //               [--jitter J] (random displacements of J lattice spacings)
 #include <time.h>
 
