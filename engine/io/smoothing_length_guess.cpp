@@ -2,6 +2,7 @@
 // The solver (physics/smoothing_length) iterates from it, so a rough value is
 // enough; what matters is that it is O(1) right in dense and sparse regions.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -28,7 +29,28 @@ void guess_smoothing_lengths(ParticleData& gas, const Box& box, double target_ne
   if (!any_missing) return;
 
   const int dim = box.dimension;
-  const double volume = box.volume();
+  // The grid spans the particles' bounding box, not the whole box: an isolated
+  // structure in a huge box (unit-size structure at coordinates ~1e6) would
+  // otherwise fall into one grid cell, get H ~ the box size, and the first density
+  // pass would be O(N^2). Along a periodic dimension the particles span more than
+  // half of (e.g. a structure wrapping across the boundary), the whole side is kept
+  // and wrapped as before.
+  std::array<double, 3> lo{0, 0, 0}, extent{1, 1, 1};
+  std::array<bool, 3> wrap{false, false, false};
+  for (int d = 0; d < dim; ++d) {
+    const double* x = gas.column(Field::position, d);
+    const auto [x_lo, x_hi] = std::minmax_element(x, x + n);
+    const double span = *x_hi - *x_lo;
+    if ((box.periodic && span > 0.5 * box.size[d]) || !(span > 0)) {
+      extent[d] = box.size[d];
+      wrap[d] = box.periodic;
+    } else {
+      lo[d] = *x_lo;
+      extent[d] = span;
+    }
+  }
+  double volume = 1.0;
+  for (int d = 0; d < dim; ++d) volume *= extent[d];
   // Cells of side ~ the mean spacing times N_H^(1/D) hold ~N_H particles each, so the
   // 3^D block around a particle samples ~3^D N_H particles: a stable count.
   const double cell_target = std::pow(volume * std::max(target_neighbours, 1.0) / n, 1.0 / dim);
@@ -36,11 +58,12 @@ void guess_smoothing_lengths(ParticleData& gas, const Box& box, double target_ne
   std::array<double, 3> width{1, 1, 1};
   for (int d = 0; d < dim; ++d) {
     // The tiny slack keeps exact ratios exact (lattice ICs: L / target = 40, not 39.999).
-    m[d] = std::clamp<long>(static_cast<long>(box.size[d] / cell_target * (1 + 1e-9)), 1, 256);
-    width[d] = box.size[d] / m[d];
+    m[d] = std::clamp<long>(static_cast<long>(extent[d] / cell_target * (1 + 1e-9)), 1, 256);
+    width[d] = extent[d] / m[d];
   }
   auto cell_of = [&](std::size_t i, int d) {
-    const long c = static_cast<long>(std::floor(gas.at(Field::position, i, d) / width[d]));
+    const long c =
+        static_cast<long>(std::floor((gas.at(Field::position, i, d) - lo[d]) / width[d]));
     return std::clamp<long>(c, 0, m[d] - 1);
   };
   std::vector<long> count(static_cast<std::size_t>(m[0] * m[1] * m[2]), 0);
@@ -56,7 +79,7 @@ void guess_smoothing_lengths(ParticleData& gas, const Box& box, double target_ne
     for (long o = -1; o <= 1; ++o) {
       if (d >= dim && o != 0) continue;
       long k = c + o;
-      if (box.periodic) k = ((k % m[d]) + m[d]) % m[d];
+      if (wrap[d]) k = ((k % m[d]) + m[d]) % m[d];
       if (k < 0 || k >= m[d]) continue;
       if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
     }
