@@ -1,0 +1,79 @@
+// Smoothing lengths spanning four decades in one run (issue 7): a nested lattice
+// whose spacing shrinks by a factor f from one level to the next, equal masses,
+// uniform pressure, at rest; checked against the O(N^2) brute force and run a few
+// steps. Shared by the quick 2D test and the long 3D one.
+//
+// Level k (k = 0..K) is the square (cube) of side n s_k centred in the box,
+// s_k = s_0 f^-k, minus the centred square of level k+1 (side n s_k / f); the last
+// level is full. H ~ s, so H_max/H_min ~ f^K; with equal masses rho ~ s^-D and the
+// entropy A = P / rho^gamma keeps P uniform (no pressure force in the continuum;
+// SPH's errors at the level interfaces drive a small flow).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "geometry_util.hpp"
+#include "reference/brute_force.hpp"
+
+namespace sphs::geometry_test {
+
+struct NestedLattice {
+  int dim = 2;
+  int levels = 15;        // K + 1
+  int per_side = 8;       // n: lattice points per side of every level
+  double factor = 2.0;    // f
+  double box = 1.0;       // periodic box side L = n s_0
+  double pressure = 1.0;  // uniform P
+};
+
+// The particles, with a first H from the level's spacing for `neighbours`
+// (N_H = V_D (H/s)^D) and the entropy that gives P at the level's lattice density.
+inline ParticleData nested_lattice(const NestedLattice& g, const FieldSet& fields, double gamma,
+                                   double neighbours) {
+  struct Site {
+    std::array<double, 3> x;
+    double spacing;
+  };
+  std::vector<Site> sites;
+  const double c = 0.5 * g.box;
+  double s = g.box / g.per_side;
+  for (int k = 0; k < g.levels; ++k, s /= g.factor) {
+    const double hole = k + 1 < g.levels ? 0.5 * g.per_side * s / g.factor : 0.0;
+    long long total = 1;
+    for (int d = 0; d < g.dim; ++d) total *= g.per_side;
+    for (long long m = 0; m < total; ++m) {
+      Site site{{0, 0, 0}, s};
+      long long rest = m;
+      bool in_hole = hole > 0.0;
+      for (int d = 0; d < g.dim; ++d) {
+        site.x[d] = c + (static_cast<double>(rest % g.per_side) + 0.5 - 0.5 * g.per_side) * s;
+        rest /= g.per_side;
+        in_hole = in_hole && std::abs(site.x[d] - c) < hole;
+      }
+      if (!in_hole) sites.push_back(site);
+    }
+  }
+  const double ball = g.dim == 1   ? 2.0
+                      : g.dim == 2 ? std::numbers::pi
+                                   : 4.0 * std::numbers::pi / 3.0;
+  const double h_over_s = std::pow(neighbours / ball, 1.0 / g.dim);
+  ParticleData out(sites.size(), fields);
+  const double m = 1.0 / static_cast<double>(sites.size());
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    for (int d = 0; d < 3; ++d) out.at(Field::position, i, d) = sites[i].x[d];
+    out.at(Field::mass, i) = m;
+    out.id()[i] = static_cast<std::int64_t>(i + 1);
+    out.at(Field::smoothing_length, i) = h_over_s * sites[i].spacing;
+    const double rho = m / std::pow(sites[i].spacing, g.dim);
+    out.at(Field::entropy, i) = g.pressure / std::pow(rho, gamma);
+  }
+  return out;
+}
+
+}  // namespace sphs::geometry_test
