@@ -32,9 +32,10 @@ void guess_smoothing_lengths(ParticleData& gas, const Box& box, double target_ne
   // The grid spans the particles' bounding box, not the whole box: an isolated
   // structure in a huge box (unit-size structure at coordinates ~1e6) would
   // otherwise fall into one grid cell, get H ~ the box size, and the first density
-  // pass would be O(N^2). Along a periodic dimension the particles span more than
-  // half of (e.g. a structure wrapping across the boundary), the whole side is kept
-  // and wrapped as before.
+  // pass would be O(N^2). Along a periodic dimension where the particles span more
+  // than half the side (they fill the box, or a structure wraps across its edge),
+  // and along one where they all share one coordinate, the whole side is kept (and
+  // wrapped if periodic) as before.
   std::array<double, 3> lo{0, 0, 0}, extent{1, 1, 1};
   std::array<bool, 3> wrap{false, false, false};
   for (int d = 0; d < dim; ++d) {
