@@ -3,7 +3,7 @@
 # grid (resumable: bench/trade/results/trade.csv rows are kept), the glass pairing
 # runs, the loop throughput benchmark and the vectoriser report, then writes the
 # plots and docs/trade.md. Extra arguments go to trade.py (e.g. --quick,
-# --problems sod_1d, --report). Delete bench/trade/results/*.csv to re-measure.
+# --problems sod_1d, --report, --fresh to re-measure the stored grid too).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 build="${SPHS_BUILD_DIR:-$root/build}"

@@ -15,12 +15,17 @@ analytic solution, and writes
 
 One command regenerates everything:  /usr/bin/python3 bench/trade/trade.py --all
 (or bash bench/trade/run.sh). Stages: --grid, --pairing, --throughput, --vec,
---report; --quick runs a subset of the grid; --problems sod_1d,gresho_2d limits
-it. The build folder is build/ (SPHS_BUILD_DIR or --build changes it).
+--report; --quick / --medium / --default / --full choose the grid subset for
+every problem (default: DEFAULT_MODES); --problems sod_1d,gresho_2d limits it.
+Rows already in the CSVs are kept (the grid resumes); --fresh measures anew.
+The throughput and vectoriser stages always re-measure the code as it is.
+The build folder is build/ (SPHS_BUILD_DIR or --build changes it).
 
 Errors come from the C++ checker tests/validation/sphs_validate (the same
-norms as the validation runs); wall time is the run's own sum over its steps
-(the "cost:" line of the run summary), peak memory the child's ru_maxrss.
+norms as the validation runs). Time: the child's CPU time (user + system, from
+wait4's rusage; the fronts use it because the shared machine makes wall time
+depend on the other jobs) and the run's own wall time summed over its steps
+(the "cost:" line of the run summary); peak memory the child's ru_maxrss.
 """
 import argparse
 import csv
@@ -59,10 +64,11 @@ PROBLEMS = {
 }
 
 # Grid per problem for `--all` (trade.py --full / --quick override every problem): Sod 1D
-# costs about a second a run, so it gets the whole product; Gresho 2D and Sedov 3D the
-# quick subset (tens of CPU seconds a run; Sedov's 442 neighbours in a 16^3 box make
-# almost every particle a candidate of every other), which the shared two cores allow. See grid_cases() for what each subset holds.
-DEFAULT_MODES = {"sod_1d": "full", "gresho_2d": "quick", "sedov_3d": "quick"}
+# costs about a second a run, so it gets the whole product; Gresho 2D (a few CPU seconds a
+# run) the medium subset, Sedov 3D (tens of CPU seconds: 442 neighbours in a 16^3 box make
+# almost every particle a candidate of every other) the quick one: what the shared two
+# cores allowed. See grid_cases() for what each subset holds.
+DEFAULT_MODES = {"sod_1d": "full", "gresho_2d": "medium", "sedov_3d": "quick"}
 
 COLUMNS = ["problem", "scheme", "kernel", "factor", "neighbours", "resolution", "particles",
            "status", "error", "metric", "extra", "steps", "updates", "interactions",
@@ -196,7 +202,9 @@ def grid_cases(problem, mode):
     (162 per problem). default: every scheme x kernel at the recommended N on all
     three resolutions, plus the N below/above at the middle resolution (90 per
     problem): the neighbour trend is the same at every resolution, and the
-    resolution trend is what the recommended setting needs. quick: SPHS over
+    resolution trend is what the recommended setting needs. medium: every scheme
+    x kernel x N at the middle resolution plus the three usual settings on all
+    resolutions (60 per problem). quick: SPHS over
     kernels x N and every scheme x kernel at the recommended N, both at the
     middle resolution, plus the three schemes' usual settings (classic/cubic,
     osph/hoct4, sphs/hoct4) on all resolutions (36 per problem)."""
@@ -208,6 +216,10 @@ def grid_cases(problem, mode):
     elif mode == "default":
         cases = [(s, k, 1.0, r) for s in SCHEMES for k in KERNELS for r in res]
         cases += [(s, k, f, mid) for s in SCHEMES for k in KERNELS for f in FACTORS if f != 1.0]
+    elif mode == "medium":
+        cases = [(s, k, f, mid) for s in SCHEMES for k in KERNELS for f in FACTORS]
+        for s, k in (("classic", "cubic"), ("osph", "hoct4"), ("sphs", "hoct4")):
+            cases += [(s, k, 1.0, r) for r in res]
     else:
         cases = [("sphs", k, f, mid) for k in KERNELS for f in FACTORS]
         cases += [(s, k, 1.0, mid) for s in ("classic", "osph") for k in KERNELS]
@@ -394,8 +406,8 @@ def stage_pairing(tools, threads, timeout, side, t_end, start):
 # a change of the schemes' interact() needs this table updated by hand.
 FLOPS = {
     ("classic", "cubic"): {"density": 69, "force": 88},
-    # force: 141 in general, 130 as executed on the lattice at rest (w = 0: no Pi_ij).
-    ("sphs", "hoct4"): {"density": 52, "gradient": 226, "force": 130},
+    # force: 141 in general, 135 as executed on the lattice at rest (w = 0: no Pi_ij).
+    ("sphs", "hoct4"): {"density": 52, "gradient": 226, "force": 135},
 }
 PEAK_SP_PER_CORE = 208e9  # single-precision FLOP/s per core (issue 6); we run double
 SWIFT_US_PER_UPDATE = 3.65  # SWIFT 2026.04 Minimal SPH, cubic, 48 ngb, 64^3, one core
@@ -478,6 +490,9 @@ def main():
     ap.add_argument("--quick", action="store_true", help="the quick subset of the grid")
     ap.add_argument("--full", action="store_true", help="the full product grid (162/problem)")
     ap.add_argument("--default", action="store_true", help="the default subset (90/problem)")
+    ap.add_argument("--medium", action="store_true", help="the medium subset (60/problem)")
+    ap.add_argument("--fresh", action="store_true",
+                    help="forget the stored grid and pairing rows and measure everything anew")
     ap.add_argument("--problems", default=",".join(PROBLEMS))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per run")
@@ -495,11 +510,16 @@ def main():
     tools = Tools(a.build)
     RESULTS.mkdir(parents=True, exist_ok=True)
     FIGURES.mkdir(parents=True, exist_ok=True)
+    if a.fresh:
+        for name in ("trade.csv", "pairing_glass.csv", "pairing_random.csv"):
+            (RESULTS / name).unlink(missing_ok=True)
+        shutil.rmtree(RESULTS / "runs", ignore_errors=True)
     problems = [p for p in a.problems.split(",") if p]
     for p in problems:
         if p not in PROBLEMS:
             sys.exit(f"trade.py: unknown problem {p} (one of {', '.join(PROBLEMS)})")
-    forced = "quick" if a.quick else "full" if a.full else "default" if a.default else None
+    forced = ("quick" if a.quick else "full" if a.full else "default" if a.default else
+              "medium" if a.medium else None)
     modes = {p: forced or DEFAULT_MODES[p] for p in PROBLEMS}
     if (a.all or a.grid or a.pairing) and not tools.sphs.exists():
         sys.exit(f"trade.py: {tools.sphs} not found (build first)")

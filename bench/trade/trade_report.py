@@ -30,6 +30,18 @@ def ok_rows(rows, problem):
     return out
 
 
+def split_outliers(rows, factor=50.0):
+    """(kept, off_scale): runs that completed but whose error exceeds `factor` times
+    the problem's median error (a scheme that fails the problem) are kept out of the
+    plots and fronts and listed instead."""
+    if not rows:
+        return rows, []
+    errors = sorted(r["error_f"] for r in rows)
+    median = errors[len(errors) // 2]
+    kept = [r for r in rows if r["error_f"] <= factor * median]
+    return kept, [r for r in rows if r["error_f"] > factor * median]
+
+
 def pareto(rows):
     """Rows on the lower-left front of (time, error), by increasing time."""
     front, best = [], math.inf
@@ -85,10 +97,10 @@ def T_plt():
 
 
 def nice_thresholds(lo, hi, count=4):
-    """Round numbers (1, 2, 5 x 10^k) between lo and hi, about `count` of them."""
+    """Round numbers (1, 1.5, 2, 3, 4, 5, 7 x 10^k) between lo and hi, at most `count`."""
     values = []
     for k in range(-8, 4):
-        for m in (1, 2, 5):
+        for m in (1, 1.5, 2, 3, 4, 5, 7):
             v = m * 10.0**k
             if lo <= v <= hi:
                 values.append(v)
@@ -104,7 +116,7 @@ def fmt(x, digits=3):
 
 def problem_section(problem, rows_all, lines):
     spec = T.PROBLEMS[problem]
-    rows = ok_rows(rows_all, problem)
+    rows, off_scale = split_outliers(ok_rows(rows_all, problem))
     bad = [r for r in rows_all if r["problem"] == problem and r["status"] != "ok"]
     lines.append(f"## {problem}\n")
     if not rows:
@@ -117,6 +129,17 @@ def problem_section(problem, rows_all, lines):
                  f" Resolutions {', '.join(map(str, spec['resolutions']))}; "
                  f"{len(rows)} runs ok, {len(bad)} failed.\n")
     lines.append(f"![{problem} Pareto plot](trade/{png.name})\n")
+    if off_scale:
+        lines.append(f"**Off the scale** ({len(off_scale)} runs completed with an error above 50 × "
+                     "the median, left out of the plot and the front): " + "; ".join(
+                         f"{r['scheme']}/{r['kernel']}/x{r['factor']}/{r['resolution']}: "
+                         f"{fmt(r['error_f'])}" for r in off_scale) + ".")
+        if problem == "sedov_3d" and any(r["scheme"] == "osph" for r in off_scale):
+            lines.append("(Checked by hand at 12³ with osph/cubic: the snapshot at t = 0 already "
+                         "has ρ ≈ 3.5 × 10⁵ for the particles around the hot centre. The OSPH "
+                         "density Σ m_j (A_j/A_i)^(1/γ) W_ij meets an entropy contrast of about "
+                         "10⁸ between the energy particles and the cold ambient gas.)")
+        lines.append("")
     lines.append("**Pareto front** (no measured setting is both faster and more accurate):\n")
     lines.append("| scheme | kernel | N_H | x rec. | resolution | error | CPU [s] | wall of the "
                  "steps [s] | core-µs/update | peak memory [MB] |")
@@ -172,18 +195,44 @@ def problem_section(problem, rows_all, lines):
 
 
 def pairing_section(lines):
-    rows = T.read_csv(T.RESULTS / "pairing.csv")
     lines.append("## Pairing at the extremes\n")
-    if not rows:
+    glass = T.read_csv(T.RESULTS / "pairing_glass.csv")
+    random = T.read_csv(T.RESULTS / "pairing_random.csv")
+    if not glass and not random:
         lines.append("Not measured (run `trade.py --pairing`).\n")
         return
-    r0 = rows[0]
-    lines.append(
-        f"A 2D glass ({r0['side']}² particles, random start, `examples/glass/params.yml` with its "
-        f"isothermal EoS and velocity damping) relaxed to t = {r0['t_end']} at 1, 1.5 and 2 times "
-        "each kernel's recommended 2D N_H. Entries: smallest nearest-neighbour separation / mean "
-        "spacing (1st percentile in brackets; a relaxed glass has ≈ 0.8–0.9, pairing shows as a "
-        "collapse towards 0) and std(ρ)/ρ.\n")
+    if glass:
+        r0 = glass[0]
+        base = sorted((T.RESULTS / "runs" / f"glass-base-{r0['side']}" / "output").glob(
+            "glass_[0-9][0-9][0-9][0-9].hdf5"))
+        state = ""
+        if base:
+            m = T.glass_metrics(base[-1])
+            state = (f": std(ρ)/ρ = {m['density_scatter']:.2g}, smallest separation "
+                     f"{m['min_separation']:.2f} spacings")
+        lines.append(
+            f"2D, {r0['side']}² particles. Start: a relaxed glass (`examples/glass/params.yml` as "
+            "it is — sphs/HOCT4 at its recommended N, isothermal EoS, velocity damping τ = 0.05 — "
+            f"at {r0['side']}²{state}). From it, "
+            f"each scheme/kernel at 1, 1.5 and 2 × the kernel's recommended 2D N_H relaxes on, "
+            f"damped, to t = {r0['t_end']} (20 damping times, about 40 sound-crossing times of "
+            "a spacing). A kernel that is stable at that N keeps the glass; the pairing instability "
+            "shows as a collapse of the smallest separation. Entries: smallest nearest-neighbour "
+            "separation / mean spacing in bold (1st percentile in brackets), then std(ρ)/ρ.\n")
+        pairing_tables(glass, lines)
+    if random:
+        r0 = random[0]
+        lines.append(
+            f"The same from the scene's **random start** (to t = {r0['t_end']}): here the "
+            "question is also whether the close pairs of the random points are pushed apart, "
+            "which needs a repulsive force at small r (f'(0) ≠ 0, HOCT4) or a small enough "
+            "H.\n")
+        pairing_tables(random, lines)
+    lines.append("'pairs from': the smallest factor at which more than 5 % of the particles have a "
+                 "neighbour closer than half the mean spacing.\n")
+
+
+def pairing_tables(rows, lines):
     for scheme in T.PAIRING_SCHEMES:
         sel = {(r["kernel"], float(r["factor"])): r for r in rows if r["scheme"] == scheme}
         if not sel:
@@ -205,13 +254,12 @@ def pairing_section(lines):
                 elif r["status"] != "ok":
                     cells.append(f"N={float(r['neighbours']):.3g}: {r['status']}")
                 else:
-                    cells.append(f"N={float(r['neighbours']):.3g}: **{r['min_separation']}** "
-                                 f"({r['p01_separation']}), {r['density_scatter']}")
+                    cells.append(f"N={float(r['neighbours']):.3g}: **{float(r['min_separation']):.2f}"
+                                 f"** ({float(r['p01_separation']):.2f}), "
+                                 f"{float(r['density_scatter']):.2g}")
             onset = f"{paired[0]:g} × N_rec" if paired else "none up to 2 × N_rec"
             lines.append(f"| {k} | " + " | ".join(cells) + f" | {onset} |")
         lines.append("")
-    lines.append("'pairs from': the smallest factor at which more than 5 % of the particles have a "
-                 "neighbour closer than half the mean spacing.\n")
 
 
 def throughput_section(lines):
@@ -220,7 +268,7 @@ def throughput_section(lines):
     if not path.exists():
         lines.append("Not measured (run `trade.py --throughput`).\n")
         return
-    loops, steps = [], []
+    loops, steps, others = [], [], []
     with open(path) as f:
         head = f.readline().strip()
         for row in csv.reader(f):
@@ -228,6 +276,8 @@ def throughput_section(lines):
                 loops.append(row)
             elif row[0] == "step":
                 steps.append(row)
+            elif row[0] == "other":
+                others.append(row)
     lines.append(f"`bench/throughput/bench_loops` ({head.lstrip('# ')}). Times are CPU time "
                  "(getrusage): the machine is shared and wall-clock task durations include the "
                  "time a thread waits for a core; a loop's CPU time is the step's CPU time on one "
@@ -250,6 +300,14 @@ def throughput_section(lines):
         lines.append(f"| {s}/{k}/{n} | {loop} | {secs:.3g} | {inter:.3g} | {cand / inter:.2f} | "
                      f"{rate:.3g} | {1e9 / rate:.3g} | {fl or '–'} | {gf} | {pc} |")
     lines.append("")
+    # Where the rest of the one-thread step goes (wall-clock shares of the task durations).
+    for cfg in sorted({(r[1], r[2], r[3]) for r in loops}):
+        tasks = {r[4]: float(r[9]) for r in loops if tuple(r[1:4]) == cfg}
+        tasks.update({r[4]: float(r[5]) for r in others if tuple(r[1:4]) == cfg})
+        total = sum(tasks.values())
+        share = ", ".join(f"{k} {100 * v / total:.0f} %" for k, v in
+                          sorted(tasks.items(), key=lambda kv: -kv[1]) if v / total >= 0.005)
+        lines.append(f"Task time of one step on one thread, {'/'.join(cfg)}: {share}.\n")
     lines.append("| scheme/kernel/N | threads | CPU s/step | wall s/step | CPU µs/update/core | "
                  "ratio to SWIFT | goal |")
     lines.append("|---|---|---|---|---|---|---|")
@@ -288,7 +346,7 @@ def vectorisation_section(lines):
             groups[current][(m.group(1), int(m.group(2)))][m.group(3)].append(m.group(4))
     for name in order:
         g = groups[name]
-        lines.append(f"**{name} (3D)**: the loops the vectoriser looked at in physics/hydro and "
+        lines.append(f"**{name}**: the loops the vectoriser looked at in physics/hydro and "
                      "physics/kernels (source line; verdict; GCC's first reason):\n")
         lines.append("| source | code | verdict | reason |")
         lines.append("|---|---|---|---|")
@@ -328,6 +386,47 @@ def vectorisation_section(lines):
 COST_EXAMPLE = None
 
 
+def summary_lines(rows):
+    """The key numbers in a few bullets (each section below has the detail)."""
+    out = ["## Summary\n"]
+    for problem in T.PROBLEMS:
+        ok, off_scale = split_outliers(ok_rows(rows, problem))
+        if not ok:
+            continue
+        front = pareto(ok)
+        best, cheap = front[-1], front[0]
+        out.append(f"- **{problem}** ({T.PROBLEMS[problem]['metric']}, {len(ok)} runs): most "
+                   f"accurate {setting(best)}: {fmt(best['error_f'])} in {fmt(best['time_f'])} "
+                   f"CPU-s; cheapest {setting(cheap)}: {fmt(cheap['error_f'])} in "
+                   f"{fmt(cheap['time_f'])} CPU-s; {len(front)} settings on the front" +
+                   (f"; off the scale: {', '.join(sorted({r['scheme'] for r in off_scale}))} "
+                    f"({len(off_scale)} runs)" if off_scale else "") + ".")
+    glass = T.read_csv(T.RESULTS / "pairing_glass.csv")
+    if glass:
+        onset = defaultdict(list)
+        for r in glass:
+            if r["status"] == "ok" and float(r["paired_fraction"]) > 0.05:
+                onset[(r["scheme"], r["kernel"])].append(float(r["factor"]))
+        text = "; ".join(f"{s}/{k} from {min(f):g} × N_rec" for (s, k), f in sorted(onset.items()))
+        out.append("- **Pairing** (2D glass, up to 2 × N_rec): " +
+                   (f"pairs: {text}; every other kernel keeps the glass." if text else
+                    "no kernel pairs."))
+    path = T.RESULTS / "throughput.csv"
+    if path.exists():
+        with open(path) as f:
+            f.readline()
+            steps = [r for r in csv.reader(f) if r and r[0] == "step" and r[4] == "1"]
+        for r in steps:
+            us = 1e6 * float(r[9]) / float(r[6])
+            goal = T.GOALS_US.get((r[1], r[2]))
+            out.append(f"- **Throughput** {r[1]}/{r[2]}/{r[3]} on a 64³ lattice: {us:.3g} CPU-µs "
+                       f"per update on one core = {us / T.SWIFT_US_PER_UPDATE:.2f} × SWIFT's "
+                       f"{T.SWIFT_US_PER_UPDATE} µs" + (f" (goal ≤ {goal} µs)" if goal else "") +
+                       ".")
+    out.append("")
+    return out
+
+
 def write_report(mode, args):
     rows = T.read_csv(T.RESULTS / "trade.csv")
     rev = subprocess.run(["git", "-C", str(T.ROOT), "rev-parse", "--short", "HEAD"],
@@ -338,6 +437,7 @@ def write_report(mode, args):
              f") on {datetime.date.today()} at git {rev}; do not edit by hand — edit "
              "bench/trade/trade_report.py and regenerate. Raw data: bench/trade/results/.\n"]
     lines += INTRO
+    lines += summary_lines(rows)
     total = sum(float(r["wall_process_s"]) for r in rows if r.get("wall_process_s"))
     lines.append(f"The grid in the CSV: {len(rows)} runs, {total / 60:.0f} min of wall time "
                  "(processes, 2 threads).\n")
@@ -388,12 +488,14 @@ INTRO = [
 
 COST_TEXT = [
     "## Cost in every run\n",
-    "`sphs run` ends with one line giving the run's cost (engine/runner/commands.cpp), e.g.\n",
-    "```\ncost: 1204800 particle updates, 212034000 interactions (512003000 candidates) in 3.2100 s "
-    "of steps on 2 threads: 2.664 us per update (5.329 core-us), 15.14 ns per interaction (30.28 "
+    "`sphs run` ends with one line giving the run's cost (engine/runner/commands.cpp); e.g. "
+    "Gresho 48², sphs/HOCT4, to t = 0.5 on the loaded machine:\n",
+    "```\ncost: 460864 particle updates, 106674499 interactions (438648437 candidates) in 23.4363 s "
+    "of steps on 2 threads: 50.85 us per update (101.7 core-us), 219.7 ns per interaction (439.4 "
     "core-ns)\n```\n",
     "Particle updates are the active particles summed over the steps, interactions the pairs "
-    "within reach summed over all loops and steps (LoopCounts), the time the steps' wall time. "
+    "within reach summed over all loops and steps (LoopCounts; the limiter's neighbour loop is "
+    "not counted), the time the steps' wall time; core-µs and core-ns multiply by the threads. "
     "tests/cli/run_cost.py checks that the line is there, that the numbers are positive and that "
     "the updates equal the sum of the step log's active column.\n",
 ]
@@ -415,7 +517,7 @@ FLOP_TEXT = [
     "- sphs/hoct4 force 141: geometry 10, 2, K_ij (two dW/dr) 44, v_ij, w, v² 16, ρ̄, ᾱ, γ−1 5, "
     "Π_ij 6, coefficient 7, acceleration 6, heating 5, conduction (v_p, L, D, P/ρ, rate) 14, "
     "mass dissipation (pair-mean frame) 23, sums and v_sig 3. On the lattice at rest w = 0, so "
-    "the Π_ij branch (11) is not taken: the measured rate uses 130.",
+    "the Π_ij branch (6) is not taken: the measured rate uses 135.",
     "- osph: not counted.\n",
 ]
 
