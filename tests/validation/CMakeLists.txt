@@ -54,3 +54,10 @@ sphs_add_validation_run(kelvin_helmholtz_2d ${ex}/kelvin_helmholtz_2d TIMEOUT 18
 sphs_add_validation_run(kelvin_helmholtz_multimass_2d ${ex}/kelvin_helmholtz_multimass_2d
   TIMEOUT 1800 CHECKER ${check} mixing @WORK@/output)
 sphs_add_validation_run(blob_3d ${ex}/blob_3d TIMEOUT 1800 CHECKER ${check} blob @WORK@/output)
+
+# Quick low-resolution copies in the default run (label `quick`, not excluded by
+# scripts/test.sh): the same checkers and thresholds, ~1 s and ~10 s on 2 cores.
+sphs_add_validation_run(sod_1d_400 ${ex}/sod_1d LABEL quick
+  CHECKER ${check} sod @WORK@/output --max-l1-density 0.01)
+sphs_add_validation_run(sedov_2d_32 ${ex}/sedov_2d LABEL quick
+  OVERRIDES Scene:particles_per_side=32 CHECKER ${check} sedov @WORK@/output)
