@@ -63,12 +63,12 @@ PROBLEMS = {
                      extra=["shock_radius_error"]),
 }
 
-# Grid per problem for `--all` (trade.py --full / --quick override every problem): Sod 1D
-# costs about a second a run, so it gets the whole product; Gresho 2D (a few CPU seconds a
-# run) the medium subset, Sedov 3D (tens of CPU seconds: 442 neighbours in a 16^3 box make
-# almost every particle a candidate of every other) the quick one: what the shared two
-# cores allowed. See grid_cases() for what each subset holds.
-DEFAULT_MODES = {"sod_1d": "full", "gresho_2d": "medium", "sedov_3d": "quick"}
+# Grid per problem for `--all` (trade.py --full / --default / --medium / --quick override every
+# problem). Sod 1D (about a second a run) and Gresho 2D (a few CPU seconds) get the whole
+# product; Sedov 3D (tens of CPU seconds a run: 442 neighbours in a 16^3 box make almost every
+# particle a candidate of every other) the default subset: what the shared two cores allowed.
+# See grid_cases() for what each subset holds.
+DEFAULT_MODES = {"sod_1d": "full", "gresho_2d": "full", "sedov_3d": "default"}
 
 COLUMNS = ["problem", "scheme", "kernel", "factor", "neighbours", "resolution", "particles",
            "status", "error", "metric", "extra", "steps", "updates", "interactions",
