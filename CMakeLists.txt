@@ -33,8 +33,20 @@ target_compile_options(sphs_options INTERFACE -Wall -Wextra -Wpedantic)
 if(SPHS_NATIVE)
   target_compile_options(sphs_options INTERFACE -march=native)
 endif()
+# Sanitizer builds (scripts/sanitize.sh): every target of ours is instrumented through
+# sphs_options. UBSan aborts on the first report (no recovery) so that ctest sees a failure.
 if(SPHS_SANITIZE)
-  target_compile_options(sphs_options INTERFACE -fsanitize=${SPHS_SANITIZE} -fno-omit-frame-pointer -g)
+  set(_sphs_sanitize_flags -fsanitize=${SPHS_SANITIZE} -fno-omit-frame-pointer -g)
+  if(SPHS_SANITIZE MATCHES "undefined")
+    list(APPEND _sphs_sanitize_flags -fno-sanitize-recover=undefined)
+  endif()
+  # GCC 12 with sanitizer instrumentation warns inside libstdc++'s <regex>
+  # (_State's std::function "may be used uninitialized"): a known false positive
+  # of the instrumented code, absent from normal builds.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND _sphs_sanitize_flags -Wno-maybe-uninitialized)
+  endif()
+  target_compile_options(sphs_options INTERFACE ${_sphs_sanitize_flags})
   target_link_options(sphs_options INTERFACE -fsanitize=${SPHS_SANITIZE})
 endif()
 

@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -45,7 +46,69 @@
 #include "task_graph.hpp"
 #include "task_profile.hpp"
 
+#if defined(__SANITIZE_THREAD__)
+#define SPHS_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define SPHS_TSAN 1
+#endif
+#endif
+#if SPHS_TSAN
+#include <sanitizer/tsan_interface.h>
+#endif
+
 namespace sphs {
+
+// ThreadSanitizer builds (scripts/sanitize.sh tsan). The system libtbb is not instrumented, so
+// TSan cannot see the two happens-before edges oneTBB guarantees: spawning a task happens
+// before it runs, and the end of every task of a task_group happens before wait() returns. It
+// then reports TBB's task objects (written by the spawning thread, read by the one that runs
+// the task) and everything a task wrote that the caller reads after wait() as races. So every
+// spawn goes through scheduler_detail::spawn: the TBB task is built and run in an
+// uninstrumented unit (tsan_spawn.cpp, which calls fn(arg) and nothing else), the closure lives
+// in a box of ours, and __tsan_release/__tsan_acquire restore exactly those two edges (box:
+// spawn -> run; group: end of each task -> wait()). Other builds call group.run(f) directly.
+namespace scheduler_detail {
+
+#if SPHS_TSAN
+// tsan_spawn.cpp (compiled without -fsanitize=thread): group.run([fn, arg] { fn(arg); }).
+void run_uninstrumented(tbb::task_group& group, void (*fn)(void*), void* arg);
+#endif
+
+template <class F>
+void spawn(tbb::task_group& group, F&& f) {
+#if SPHS_TSAN
+  struct Box {
+    std::decay_t<F> f;
+    tbb::task_group* group;
+  };
+  Box* box = new Box{std::forward<F>(f), &group};
+  __tsan_release(box);
+  run_uninstrumented(
+      group,
+      [](void* p) {
+        __tsan_acquire(p);
+        std::unique_ptr<Box> b(static_cast<Box*>(p));
+        struct Finish {
+          tbb::task_group* group;
+          ~Finish() { __tsan_release(group); }  // also when f throws
+        } finish{b->group};
+        b->f();
+      },
+      box);
+#else
+  group.run(std::forward<F>(f));
+#endif
+}
+
+// Call after group.wait() (returned or threw): every task of the group has ended.
+inline void joined([[maybe_unused]] tbb::task_group& group) {
+#if SPHS_TSAN
+  __tsan_acquire(&group);
+#endif
+}
+
+}  // namespace scheduler_detail
 
 class Scheduler {
  public:
@@ -193,7 +256,8 @@ class Scheduler::Execution {
   void spawn_range(const TaskId* ready, std::size_t lo, std::size_t hi, std::size_t grain) {
     while (hi - lo > grain) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      group_.run([this, ready, mid, hi, grain] { spawn_range(ready, mid, hi, grain); });
+      scheduler_detail::spawn(
+          group_, [this, ready, mid, hi, grain] { spawn_range(ready, mid, hi, grain); });
       hi = mid;
     }
     for (std::size_t i = lo; i < hi && !cancelled_.load(std::memory_order_relaxed); ++i)
@@ -220,7 +284,7 @@ class Scheduler::Execution {
     const TaskId best = ready.back();
     for (std::size_t i = 0; i + 1 < ready.size(); ++i) {
       const TaskId r = ready[i];
-      group_.run([this, r] { execute_chain(r); });
+      scheduler_detail::spawn(group_, [this, r] { execute_chain(r); });
     }
     return best;
   }
@@ -265,10 +329,16 @@ RunStatistics Scheduler::run(TaskGraph& graph, Body&& body, TaskProfile* profile
       const std::size_t grain =
           std::max<std::size_t>(1, ready_roots_.size() / (32 * static_cast<std::size_t>(threads_)));
       if (!ready_roots_.empty())
-        group.run([&ex, this, grain] {
+        scheduler_detail::spawn(group, [&ex, this, grain] {
           ex.spawn_range(ready_roots_.data(), 0, ready_roots_.size(), grain);
         });
-      group.wait();
+      try {
+        group.wait();
+      } catch (...) {
+        scheduler_detail::joined(group);
+        throw;
+      }
+      scheduler_detail::joined(group);
       t_joined = steady_ns();
     });
   } catch (...) {

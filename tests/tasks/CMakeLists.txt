@@ -24,3 +24,14 @@ add_test(NAME tasks.replay_profile
                  ${_demo_dir}/profile.csv ${_demo_dir}/graph.csv --step 1 --check)
 set_tests_properties(tasks.plot_task_timeline tasks.replay_profile
                      PROPERTIES FIXTURES_REQUIRED tasks_profile_files)
+
+# ThreadSanitizer builds (scripts/sanitize.sh tsan): the annotations of tasks/scheduler.hpp must
+# hide only TBB's own hand-off, not a race between two task bodies.
+if(SPHS_SANITIZE MATCHES "thread")
+  add_executable(tsan_race_probe tsan_race_probe.cpp)
+  target_link_libraries(tsan_race_probe PRIVATE sphs_tasks)
+  add_test(NAME tasks.tsan_reports_a_race_between_independent_tasks COMMAND tsan_race_probe)
+  set_tests_properties(tasks.tsan_reports_a_race_between_independent_tasks PROPERTIES
+                       WILL_FAIL TRUE)
+  add_test(NAME tasks.tsan_accepts_the_same_tasks_in_a_chain COMMAND tsan_race_probe ordered)
+endif()
