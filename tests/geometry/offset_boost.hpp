@@ -39,19 +39,20 @@ struct Problem {
   InitialConditions ic;
 };
 
-// The gresho_2d scene (sphs/hoct4, 70.3 neighbours) on `side`^2 particles
-// (side a power of two: the lattice points (k + 1/2)/side and their sums with 1e6
-// are then exact doubles, so the translated ICs are the same set exactly), run to t_end.
-inline Problem gresho_problem(int side, double t_end, int threads = 2) {
+// A 2D built-in scene (sphs/hoct4, 70.3 neighbours) on `side`^2 particles (side a power
+// of two: the lattice points (k + 1/2)/side and their sums with 1e6 are then exact
+// doubles, so the translated ICs are the same set exactly), run to t_end.
+inline Problem scene_problem(const std::string& scene, int side, double t_end, double dt_max = 1e-2,
+                             int threads = 2) {
   Problem p;
   p.choice = choice_of(2, "sphs", "hoct4", 5.0 / 3.0);
   const double ngb = Hoct4Kernel::recommended_neighbours<2>();
   MapParameters params;
-  params.set("Scene:name", "gresho_2d");
+  params.set("Scene:name", scene);
   params.set("Scene:dimension", "2");
   params.set("Scene:particles_per_side", std::to_string(side));
   params.set("EoS:gamma", "1.6666666666666667");
-  p.ic = generate_scene("gresho_2d", params);
+  p.ic = generate_scene(scene, params);
   p.ic.gas.activate(scheme_fields(p.choice));
   EngineSettings& es = p.settings;
   es.threads = threads;
@@ -59,19 +60,25 @@ inline Problem gresho_problem(int side, double t_end, int threads = 2) {
   es.smoothing.tolerance = 1e-13;  // see the header comment
   es.smoothing.max_iterations = 100;
   es.time.time_end = t_end;
-  es.time.dt_max = 1e-2;
+  es.time.dt_max = dt_max;
   es.time.dt_min = 1e-12;
   return p;
 }
 
-// Largest sound speed of the ICs (P = A rho^gamma with the scene's rho).
+inline Problem gresho_problem(int side, double t_end) {
+  return scene_problem("gresho_2d", side, t_end);
+}
+
+// Largest sound speed of the ICs, from the entropy column (P = A rho^gamma) or, for ICs
+// with entropy_flag = false, from the internal energy it holds (c^2 = gamma (gamma - 1) u).
 inline double max_sound_speed(const Problem& p) {
   const EquationOfState& eos = p.choice.eos;
   double c = 0.0;
   for (std::size_t i = 0; i < p.ic.gas.size(); ++i) {
     const double rho = p.ic.gas.at(Field::density, i);
-    const double P = eos.pressure_from_entropy(rho, p.ic.gas.at(Field::entropy, i));
-    c = std::max(c, eos.sound_speed(rho, P));
+    const double s = p.ic.gas.at(Field::entropy, i);
+    const double A = p.ic.entropy_flag ? s : eos.entropy_from_internal_energy(rho, s);
+    c = std::max(c, eos.sound_speed(rho, eos.pressure_from_entropy(rho, A)));
   }
   return c;
 }
@@ -92,12 +99,17 @@ struct Differences {
   double entropy = 0;       // max relative
   double smoothing = 0;     // max relative
   double acceleration = 0;  // max |da| / a_scale (largest |a| of run a)
+  std::size_t compared = 0;
 };
 
+// Only particles whose run-a position lies within `radius` of `centre` are compared
+// (default: all); `compared` counts them.
 inline Differences compare_moved(const ParticleData& a, const ParticleData& b, const Box& box_b,
                                  const std::array<double, 3>& offset,
                                  const std::array<double, 3>& velocity, double t, int dim,
-                                 double spacing, double v_scale) {
+                                 double spacing, double v_scale,
+                                 const std::array<double, 3>& centre = {0, 0, 0},
+                                 double radius = INFINITY) {
   Differences out;
   double a_scale = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -109,6 +121,11 @@ inline Differences compare_moved(const ParticleData& a, const ParticleData& b, c
   };
   for (std::size_t j = 0; j < b.size(); ++j) {
     const std::size_t i = at.at(b.id()[j]);
+    double r2 = 0.0;
+    for (int d = 0; d < dim; ++d)
+      r2 += (a.at(Field::position, i, d) - centre[d]) * (a.at(Field::position, i, d) - centre[d]);
+    if (!(r2 < radius * radius)) continue;
+    ++out.compared;
     double dx2 = 0.0, dv2 = 0.0, da2 = 0.0;
     for (int d = 0; d < dim; ++d) {
       // Periodic boxes: b's positions are wrapped at its rebuilds, compare modulo L.
@@ -137,9 +154,9 @@ inline std::string describe(const Differences& d) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "position %.2e spacing, velocity %.2e, density %.2e, pressure %.2e, entropy "
-                "%.2e, H %.2e, acceleration %.2e",
+                "%.2e, H %.2e, acceleration %.2e (%zu particles)",
                 d.position, d.velocity, d.density, d.pressure, d.entropy, d.smoothing,
-                d.acceleration);
+                d.acceleration, d.compared);
   return buf;
 }
 
