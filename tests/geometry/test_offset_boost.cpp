@@ -23,7 +23,7 @@ constexpr double spacing = 1.0 / side;
 // thermodynamic field equal to the resting run's.
 TEST(GeometryBoost, GreshoAtHundredSoundSpeedsEqualsTheRestingRun) {
   Problem rest = gresho_problem(side, t_end);
-  const double v_bulk = 100.0 * max_sound_speed(rest);  // 100 x 3.06
+  const double v_bulk = 100.0 * max_sound_speed(rest);  // 100 x 3.10
   const std::array<double, 3> v{v_bulk * std::cos(0.3), v_bulk * std::sin(0.3), 0.0};
   Problem boosted = rest;
   for (std::size_t i = 0; i < boosted.ic.gas.size(); ++i)
@@ -40,11 +40,11 @@ TEST(GeometryBoost, GreshoAtHundredSoundSpeedsEqualsTheRestingRun) {
       compare_moved(a, b, boosted.ic.box, {0, 0, 0}, v, t_end, 2, spacing, /*v_scale=*/1.0);
   std::cout << "rest: " << describe(info_rest) << "\nboost: " << describe(info_boost)
             << "\nboost - rest: " << describe(d) << "\n";
-  // The boost moves every particle ~v_bulk dt ~ 1.4 box lengths per step: the
+  // The boost moves every particle v_bulk dt ~ 0.8 box lengths per step: the
   // lists are rebuilt every step, but the steps are the same (v_sig is relative).
   EXPECT_EQ(info_boost.steps, info_rest.steps);
   EXPECT_GT(info_boost.rebuilds, info_rest.rebuilds);
-  // Tolerances: a kick rounds v to ulp(306) = 5.7e-14, i.e. 5.7e-14 of v_phi,max = 1;
+  // Tolerances: a kick rounds v to ulp(310) = 5.7e-14, i.e. 5.7e-14 of v_phi,max = 1;
   // over 20 steps (~2 kicks each) and with the summation-order rounding amplified by
   // the flow, the measured differences are 3e-13 (velocity; positions 2e-13 spacings),
   // 3e-14 (density), 5e-14 (pressure), 3e-12 of the largest |a| (acceleration).
@@ -81,7 +81,7 @@ TEST(GeometryOffset, GreshoPatchNearAMillionEqualsTheCentredRun) {
   // particles' bounding box: within a factor 2 of the lattice value
   // H = (N_H / pi)^(1/2) spacing in both boxes (the patch's edge sees half-empty
   // cells: ~1.5). A grid over the whole 2e6 box put the patch into one cell, H ~ 3e5,
-  // and the first density pass was O(N^2) (16384 particles: 7x slower than centred).
+  // and the first density pass was O(N^2) (16384 particles: ~7x slower than centred).
   const double H_lattice =
       std::sqrt(far.settings.smoothing.neighbours / std::numbers::pi) * spacing;
   for (const Problem* p : {&centred, &far})
