@@ -46,7 +46,7 @@ void check_finite(const InitialConditions& ic) {
                             {Field::velocity, "Velocities"},
                             {Field::mass, "Masses"},
                             {Field::smoothing_length, "SmoothingLength"},
-                            {Field::entropy, ic.entropy_flag ? "Entropy" : "InternalEnergy"},
+                            {Field::entropy, ic.thermal_dataset()},
                             {Field::density, "Density"}};
   for (const Checked& c : fields) {
     if (!gas.has(c.field)) continue;
@@ -70,9 +70,7 @@ void check_values(const InitialConditions& ic) {
     if (gas.id()[i] < 0) fail(ic, i, "ParticleIDs is negative");
     if (!(m[i] > 0)) fail(ic, i, "Masses = " + fmt(m[i]) + " (must be > 0)");
     if (u[i] < 0)
-      fail(ic, i,
-           std::string(ic.entropy_flag ? "Entropy" : "InternalEnergy") + " = " + fmt(u[i]) +
-               " (must be >= 0)");
+      fail(ic, i, std::string(ic.thermal_dataset()) + " = " + fmt(u[i]) + " (must be >= 0)");
   }
 }
 

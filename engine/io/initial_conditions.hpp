@@ -10,17 +10,42 @@
 
 namespace sphs {
 
+// What the gas's `entropy` column holds before step 0.
+//   internal_energy: u (GADGET's Flag_Entropy_ICs = 0): the engine converts u to A with
+//     the EoS once the first density loop has given rho.
+//   entropy: the entropic function A = P / rho^gamma (Flag_Entropy_ICs = 1).
+//   pressure: P (built-in scenes only, no file format carries it): the engine sets A so
+//     that the scheme's own pressure at step 0 is P. At a contact between particles of
+//     very unequal mass the scheme's density within a kernel of the interface differs
+//     from either phase's, and A = P / rho_phase^gamma is then not in pressure
+//     equilibrium as the scheme sees it (1000x P0 at 1:1000 with the standard density).
+enum class ThermalColumn { internal_energy, entropy, pressure };
+
 struct InitialConditions {
-  // Gas particles (PartType0). The `entropy` column holds the entropic function
-  // A = P / rho^gamma when entropy_flag is true, and the specific internal energy
-  // u otherwise (GADGET's Flag_Entropy_ICs convention: the engine converts u to A
-  // with the EoS once the first density loop has given rho).
+  // Gas particles (PartType0); the `entropy` column holds thermal_column() (above).
   ParticleData gas;
   Box box;
   double time = 0;
   bool entropy_flag = false;            // Header/Flag_Entropy_ICs (scenes may set A directly)
+  bool pressure_given = false;          // scenes only: the column holds P (overrides the flag)
   bool smoothing_length_given = false;  // every particle had a SmoothingLength > 0
   std::string source;                   // file path or "scene <name>", for error messages
+
+  ThermalColumn thermal_column() const {
+    if (pressure_given) return ThermalColumn::pressure;
+    return entropy_flag ? ThermalColumn::entropy : ThermalColumn::internal_energy;
+  }
+  // The dataset name of the column for messages: Entropy, InternalEnergy or Pressure.
+  const char* thermal_dataset() const {
+    switch (thermal_column()) {
+      case ThermalColumn::entropy:
+        return "Entropy";
+      case ThermalColumn::pressure:
+        return "Pressure";
+      default:
+        return "InternalEnergy";
+    }
+  }
 };
 
 // Reads /Header and /PartType0 of a single-file GADGET/SWIFT HDF5 IC or snapshot.

@@ -126,18 +126,23 @@ int command_ic(const Parameters& params, const std::filesystem::path& output_fil
   meta.units = unit_factors(UnitSystem::from_parameters(params));
   meta.parameters_yaml = params.used_parameters_yaml();
   meta.code = code_attributes(s);
-  // The entropy column holds u unless the scene set entropies A. The writer
-  // marks files Flag_Entropy_ICs = 0 (internal energies), so for A the density
-  // (and converged H) are computed first and u = u(rho, A) is written.
+  // The entropy column holds u unless the scene set entropies A or pressures P. The
+  // writer marks files Flag_Entropy_ICs = 0 (internal energies), so for A the density
+  // (and converged H) are computed first and u = u(rho, A) is written; for P the
+  // engine's start-up sets A from the scheme's pressure first (ThermalColumn).
   std::vector<double> u;
   ParticleData gas;
-  if (!s.ic.entropy_flag) {
+  const ThermalColumn column = s.ic.thermal_column();
+  if (column == ThermalColumn::internal_energy) {
     gas = std::move(s.ic.gas);
     const double* A = gas.column(Field::entropy);
     u.assign(A, A + gas.size());
   } else {
     auto sim = make_simulation(s.choice, std::move(s.ic.gas), s.ic.box, s.settings);
-    sim->compute_hydro();
+    if (column == ThermalColumn::pressure)
+      sim->start(column);  // predicted fields are left as at step 0 by kick1
+    else
+      sim->compute_hydro();
     gas = sim->particles();
     u = internal_energies(gas, s.choice.eos);
   }
@@ -293,7 +298,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
 
   // From here on SIGINT/SIGTERM end the run with a checkpoint (at the first step boundary).
   const StopSignals signals;
-  if (!restarting) sim->start(s.ic.entropy_flag);
+  if (!restarting) sim->start(s.ic.thermal_column());
   print_banner([&] {
     RunSetup view;
     view.choice = s.choice;

@@ -171,7 +171,8 @@ class Engine final : public Simulation {
   }
 
   // ---- Simulation interface ------------------------------------------------------------
-  void start(bool entropy_flag) override {
+  using Simulation::start;
+  void start(ThermalColumn column) override {
     for (std::size_t i = 0; i < parts_.size(); ++i) initialise_kick_state<Dim>(parts_, i);
     rebuild();
     // Density + ghost first (SWIFT's fake step, swift-notes 1.6; repeated with a
@@ -179,14 +180,16 @@ class Engine final : public Simulation {
     // rebuilt once around the converged H, which may be far below a poor guess.
     run_pass(Mode::density_only);
     rebuild();
-    if (!entropy_flag) {
+    if (column == ThermalColumn::internal_energy) {
       const auto& eos = scheme_.eos();
       double* A = parts_.column(Field::entropy);
       const double* rho = parts_.column(Field::density);
       for (std::size_t i = 0; i < parts_.size(); ++i)
         A[i] = eos.entropy_from_internal_energy(rho[i], A[i]);
-      for (std::size_t i = 0; i < parts_.size(); ++i) initialise_kick_state<Dim>(parts_, i);
     }
+    if (column == ThermalColumn::pressure) entropy_from_scheme_pressure();
+    if (column != ThermalColumn::entropy)
+      for (std::size_t i = 0; i < parts_.size(); ++i) initialise_kick_state<Dim>(parts_, i);
     // First full pass: density, [gradient], force, time steps, kick1 for everybody.
     run_pass(Mode::init);
     started_ = true;
@@ -342,6 +345,45 @@ class Engine final : public Simulation {
   const Scheme& scheme() const { return scheme_; }
 
  private:
+  // The entropy column holds target pressures P_i (ThermalColumn::pressure). The density
+  // pass just run gave the scheme's pressure P_s(A) with A = P_i as a first guess; since
+  // P_s is proportional to A at a fixed density, A <- A P_i / P_s sets P_s = P_i in one
+  // update for a density that does not depend on A (standard SPH). For one that does
+  // (OSPH's and SPHS's weighted density, P_s = (sum_j m_j A_j^(1/gamma) W_ij)^gamma) the
+  // update is iterated, but reaching a given P_i there is a deconvolution of the kernel
+  // sum: smooth targets converge, a sharp contact does not (64^2 1:1000 contact: 2.2%
+  // after 50 updates) -- and there the phase entropies are already in equilibrium as
+  // that density sees them. Each update costs one density pass.
+  void entropy_from_scheme_pressure() {
+    const std::size_t n = parts_.size();
+    const double* P_s = parts_.column(Field::pressure);
+    double* A = parts_.column(Field::entropy);
+    const std::vector<double> P_target(A, A + n);
+    constexpr int max_updates = 20;
+    constexpr double tolerance = 1e-12;  // max |P_s / P - 1|
+    for (int update = 0;; ++update) {
+      double worst = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (P_target[i] == 0.0) continue;  // A = 0 stays (cold gas)
+        if (!(P_s[i] > 0.0))
+          throw InputError("particle " + std::to_string(parts_.id()[i]) +
+                           ": the scheme's pressure at step 0 is not positive, so its entropy "
+                           "cannot be set from the scene's pressure");
+        worst = std::max(worst, std::abs(P_s[i] / P_target[i] - 1.0));
+      }
+      if (worst <= tolerance) return;
+      if (update == max_updates)
+        throw InputError(
+            "the scheme's pressure does not reach the scene's at step 0 (max |P/P0 - 1| = " +
+            std::to_string(worst) + " after " + std::to_string(max_updates) +
+            " entropy updates): its density depends on the entropies; start from the "
+            "scene's entropies instead");
+      for (std::size_t i = 0; i < n; ++i)
+        if (P_target[i] != 0.0) A[i] *= P_target[i] / P_s[i];
+      run_pass(Mode::density_only);
+    }
+  }
+
   enum class Mode { density_only, hydro_only, init, step, final_step };
 
   struct alignas(64) PaddedCounts {

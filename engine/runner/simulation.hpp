@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hydro/loops.hpp"
+#include "io/initial_conditions.hpp"
 #include "particles/box.hpp"
 #include "particles/particle_data.hpp"
 #include "smoothing_length/smoothing_length.hpp"
@@ -73,9 +74,13 @@ class Simulation {
   virtual ~Simulation() = default;
 
   // Start-up (issue 4; swift-notes 1.6 "Startup"): rebuild, density + ghost
-  // (repeated with a rebuild while H outgrows the cells), u -> A unless
-  // entropy_flag, then the first force pass, time steps and kick1.
-  virtual void start(bool entropy_flag) = 0;
+  // (repeated with a rebuild while H outgrows the cells), the entropy column's u or P
+  // -> A (ThermalColumn, io/initial_conditions.hpp), then the first force pass, time
+  // steps and kick1.
+  virtual void start(ThermalColumn column) = 0;
+  void start(bool entropy_flag) {
+    start(entropy_flag ? ThermalColumn::entropy : ThermalColumn::internal_energy);
+  }
   // One step: to the earliest step end of any particle.
   virtual StepReport step() = 0;
   virtual bool finished() const = 0;

@@ -8,6 +8,14 @@ Scene:
 SPH:
   scheme: sphs
   kernel: hoct4
+  # At 1:1000 with equal spacing (masses 1:1000) SPHS needs the weighted density
+  # (decision 11.1's option: a pressure-entropy volume element, smooth across the
+  # contact) and then no mass dissipation, which exists for the standard density's
+  # unequal-mass contacts and here only perturbs a contact already in equilibrium
+  # (docs/stability.md, "Contact discontinuity at 1:1000": P error 3.0% like OSPH;
+  # with mass dissipation 11%, with the standard density 240%).
+  weighted_density: true
+  mass_dissipation: false
 EoS:
   gamma: 1.6666666666666667
 TimeIntegration:

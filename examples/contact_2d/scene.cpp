@@ -13,6 +13,16 @@
 // spacing, masses in the density ratio (1:1000 at the default contrast, the
 // SPHS multimass case of physics.md 6.6); spacing_ratio = sqrt(contrast):
 // equal masses. The masses fill each region with its density exactly.
+//
+// Thermal state: by default each phase has A = P / rho^gamma of its own density (the
+// exact, sharp contact). With equal spacing and unequal masses the standard SPH
+// density of a light particle within a kernel of the square counts heavy neighbours
+// (up to ~rho_in/2 at the interface), so its pressure starts up to contrast x P:
+// the sharp contact is not in pressure equilibrium as such a scheme sees it.
+// Scene:scheme_equilibrium = true gives the column P instead (ThermalColumn::pressure)
+// and the engine sets A at step 0 so that the scheme's own pressure is P everywhere:
+// the contact is smeared over a kernel in A (light gas near the square is colder),
+// which is then the static state whose preservation is tested.
 #include <cmath>
 #include <vector>
 
@@ -34,6 +44,9 @@ const SceneKey contact_2d_keys[] = {
     {"spacing_ratio", SceneKeyType::real, "1.0", 0, inf, true, false, "",
      "lattice spacing outside / inside the square (1: equal spacing, sqrt(contrast): equal "
      "masses)"},
+    {"scheme_equilibrium", SceneKeyType::boolean, "false", 0, 0, false, false, "",
+     "true: entropies set at step 0 so that the scheme's own pressure is uniform (contact "
+     "smeared over a kernel); false: A = P / rho^gamma of each phase (sharp)"},
 };
 
 InitialConditions generate_contact_2d(const SceneParameters& p) {
@@ -69,12 +82,15 @@ InitialConditions generate_contact_2d(const SceneParameters& p) {
   ic.gas = make_gas(points, 2);
   const double m_out = rho_out * (1.0 - S * S) / static_cast<double>(n_out);
   const double m_in = rho_in * S * S / static_cast<double>(n_in);
+  const bool scheme_equilibrium = p.get_bool("Scene", "scheme_equilibrium");
   for (std::size_t i = 0; i < points.size(); ++i) {
     const bool in = i >= n_out;
     // Pressure equilibrium in the entropy variable: A = P / rho^gamma per phase.
     set_gas_state(ic.gas, i, in ? m_in : m_out, in ? rho_in : rho_out, P, gamma);
+    if (scheme_equilibrium) ic.gas.at(Field::entropy, i) = P;
   }
   ic.entropy_flag = true;
+  ic.pressure_given = scheme_equilibrium;
   return ic;
 }
 

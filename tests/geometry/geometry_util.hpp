@@ -40,12 +40,14 @@ inline SchemeChoice choice_of(int dim, const char* scheme, const char* kernel, d
 // A built-in scene's initial conditions, as `sphs run` makes them (generator,
 // fields of the scheme, validation with the smoothing-length guess).
 inline InitialConditions scene_ic(const std::string& name, int dim, int side,
-                                  const SchemeChoice& choice, double neighbours) {
+                                  const SchemeChoice& choice, double neighbours,
+                                  const std::map<std::string, std::string>& scene_keys = {}) {
   MapParameters p;
   p.set("Scene:name", name);
   p.set("Scene:dimension", std::to_string(dim));
   p.set("Scene:particles_per_side", std::to_string(side));
   p.set("EoS:gamma", std::to_string(choice.eos.gamma));
+  for (const auto& [key, value] : scene_keys) p.set(key, value);
   InitialConditions ic = generate_scene(name, p);
   ic.gas.activate(scheme_fields(choice));
   validate_initial_conditions(ic, neighbours);
@@ -81,7 +83,7 @@ inline ParticleData run_to_end(const SchemeChoice& choice, const InitialConditio
                                const EngineSettings& es, RunInfo& info) {
   const auto t0 = std::chrono::steady_clock::now();
   auto sim = make_simulation(choice, ic.gas, ic.box, es);
-  sim->start(ic.entropy_flag);
+  sim->start(ic.thermal_column());
   while (!sim->finished()) sim->step();
   ParticleData out = sim->synchronised_state(sim->time());
   info.steps = sim->steps_done();

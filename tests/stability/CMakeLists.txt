@@ -42,9 +42,10 @@ sphs_add_validation_run(noh_3d ${ex}/noh_3d LABEL stability TIMEOUT 1200
           --and energy_drift @WORK@/statistics.txt --max-drift 0.1)
 
 # --- A square contact in pressure equilibrium, density ratio 1:1000, equal
-# spacing (mass ratio 1000), to t = 1 (examples/contact_2d). Judged from
+# spacing (mass ratio 1000), to t = 1 (examples/contact_2d: SPHS/HOCT4 with the
+# weighted density and no mass dissipation, as shipped; and OSPH). Judged from
 # t = 0.5 on (after ~1 sound crossing of the light gas, time to relax the SPH
-# pressure blips of the sharp initial contact): volume-weighted mean
+# pressure blips of a sharp initial contact): volume-weighted mean
 # |P/P0 - 1| <= 5% and 99th percentile <= 10% (about 2x and 3x HOCT4's
 # lattice density error x gamma, 3%), no particle scattered across the
 # contact (fraction <= 1%), total energy within 1%.
@@ -58,6 +59,12 @@ sphs_add_validation_run(contact_2d ${ex}/contact_2d LABEL stability
   CHECKER ${check} ${contact_checks})
 sphs_add_validation_run(contact_2d_osph ${ex}/contact_2d LABEL stability
   OVERRIDES SPH:scheme=osph CHECKER ${check} ${contact_checks})
+# SPHS's standard density with its mass dissipation (the scheme's defaults) at the
+# same contact: stable (no bad values, no particle scattered), but not in pressure
+# equilibrium (mean |P/P0 - 1| ~ 2.4: docs/stability.md), so only that is asserted.
+sphs_add_validation_run(contact_2d_standard_density ${ex}/contact_2d LABEL stability
+  OVERRIDES SPH:weighted_density=false SPH:mass_dissipation=true
+  CHECKER ${check} sanity @WORK@/output --and scatter @WORK@/output --max-fraction 0.01)
 
 # --- Shear layer with a 1:100 mass ratio: the multimass Kelvin-Helmholtz scene
 # with inner_density = 100 (equal spacing: mass ratio 100), v_x = +-0.5, to
