@@ -19,7 +19,8 @@
 //   sphs_validate pressure_equilibrium DIR [--from T] [--max-mean-pressure-error X]
 //                 [--max-p99-pressure-error X] [--max-mach X]
 //   sphs_validate scatter DIR [--max-fraction X]   (particles thrown across a contact)
-//   sphs_validate energy_drift STATISTICS_FILE [--max-drift X]
+//   sphs_validate energy_drift STATISTICS_FILE [--max-drift X] [--max-momentum-drift X]
+//                 [--max-mass-drift X]      (alias: conservation)
 //   CHECK1 ARGS --and CHECK2 ARGS ...   (several checks in one call)
 //   sphs_validate compare PROBLEM METRIC FACTOR A:DIR_A B:DIR_B
 //       (METRIC of run B must be >= FACTOR x that of run A: B is a documented
@@ -537,29 +538,41 @@ void check_scatter(const Options& o) {
   report("scattered_fraction_light", worst[1], limit(o, "fraction", NAN));
 }
 
-// Total energy drift from a statistics file (engine/log/statistics.cpp: time,
-// E_kin, E_int, E_pot, E_tot, ... per line): max_t |E(t) - E(0)| / |E(0)| is
-// the asserted number; the same relative to E_kin(0) is reported as well
-// (in a nearly static flow E is mostly thermal, and that ratio is the harder
-// one).
+// Conservation from a statistics file (engine/log/statistics.cpp: time, E_kin,
+// E_int, E_pot, E_tot, momentum (3), angular momentum (3), mass per line).
+// Energy: max_t |E(t) - E(0)| / |E(0)| is the asserted number (--max-drift); the
+// same relative to E_kin(0) is reported as well (in a nearly static flow E is
+// mostly thermal, and that ratio is the harder one). Momentum (--max-momentum-drift):
+// max_t |p(t) - p(0)| / sqrt(2 M max_t E_kin), the momentum error against the
+// momentum scale of the flow (issue 5's "momentum to 1e-10 relative"; a blast or a
+// vortex has p = 0). Mass (--max-mass-drift): max_t |M(t) - M(0)| / M(0).
+// `energy_drift` and `conservation` are the same check.
 void check_energy_drift(const Options& o) {
   std::FILE* f = std::fopen(o.target.c_str(), "r");
   if (!f) throw std::runtime_error(o.target + ": cannot open the statistics file");
   char line[4096];
-  double t0 = NAN, E0 = NAN, K0 = NAN, t_last = NAN, drift_last = NAN, worst = 0.0;
+  double t0 = NAN, E0 = NAN, K0 = NAN, M0 = NAN, t_last = NAN, drift_last = NAN, worst = 0.0;
+  double p0[3] = {NAN, NAN, NAN}, worst_dp = 0.0, worst_dM = 0.0, K_max = 0.0;
   std::size_t lines = 0;
   while (std::fgets(line, sizeof line, f)) {
     if (line[0] == '#') continue;
-    double t, K, U, W, E;
-    if (std::sscanf(line, "%lf %lf %lf %lf %lf", &t, &K, &U, &W, &E) != 5) continue;
+    double t, K, U, W, E, p[3], L[3], M;
+    if (std::sscanf(line, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &t, &K, &U, &W, &E,
+                    &p[0], &p[1], &p[2], &L[0], &L[1], &L[2], &M) != 12)
+      continue;
     if (lines++ == 0) {
       t0 = t;
       E0 = E;
       K0 = K;
+      M0 = M;
+      for (int d = 0; d < 3; ++d) p0[d] = p[d];
     }
     t_last = t;
     drift_last = E - E0;
     worst = std::max(worst, std::abs(E - E0));
+    K_max = std::max(K_max, K);
+    worst_dp = std::max(worst_dp, std::hypot(p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]));
+    worst_dM = std::max(worst_dM, std::abs(M - M0));
   }
   std::fclose(f);
   if (lines < 2) throw std::runtime_error(o.target + ": fewer than two statistics lines");
@@ -568,6 +581,11 @@ void check_energy_drift(const Options& o) {
   report("final_energy_drift", drift_last / std::abs(E0));
   report("max_energy_drift_over_E_kin", worst / std::abs(K0));
   report("max_energy_drift", worst / std::abs(E0), limit(o, "drift", NAN));
+  const double momentum_scale = std::sqrt(2.0 * M0 * K_max);
+  report("max_momentum_drift",
+         momentum_scale > 0.0 ? worst_dp / momentum_scale : (worst_dp > 0.0 ? INFINITY : 0.0),
+         limit(o, "momentum-drift", NAN));
+  report("max_mass_drift", worst_dM / std::abs(M0), limit(o, "mass-drift", NAN));
 }
 
 void run_check(const Options& o);
@@ -664,7 +682,8 @@ int usage() {
                "usage: sphs_validate "
                "sod|sedov|noh|gresho|kelvin_helmholtz|mixing|blob|sanity|pressure_equilibrium|"
                "scatter SNAPSHOT|DIR [--max-NAME VALUE] [--fit T0 T1] [--from T]\n"
-               "       sphs_validate energy_drift STATISTICS_FILE [--max-drift X]\n"
+               "       sphs_validate energy_drift|conservation STATISTICS_FILE [--max-drift X]\n"
+               "                     [--max-momentum-drift X] [--max-mass-drift X]\n"
                "       CHECK1 ... --and CHECK2 ...  (several checks, worst exit status)\n"
                "       sphs_validate convergence PROBLEM METRIC MIN_ORDER N1:DIR1 N2:DIR2 ... "
                "[--below N1:BDIR1 ...]\n"
@@ -706,7 +725,8 @@ int run_one(const std::vector<std::string>& args) {
                                        "sanity",
                                        "pressure_equilibrium",
                                        "scatter",
-                                       "energy_drift"};
+                                       "energy_drift",
+                                       "conservation"};
   if (!known.count(o.problem)) return usage();
   failed = false;
   metrics.clear();
@@ -771,7 +791,7 @@ void run_check(const Options& o) {
     check_pressure_equilibrium(o);
   else if (o.problem == "scatter")
     check_scatter(o);
-  else if (o.problem == "energy_drift")
+  else if (o.problem == "energy_drift" || o.problem == "conservation")
     check_energy_drift(o);
   else
     throw std::runtime_error("unknown problem " + o.problem);
