@@ -38,21 +38,31 @@ endif()
 # --- the runs of issue 5 (label validation: not in the default test run) ---
 set(check $<TARGET_FILE:sphs_validate>)
 set(ex ${PROJECT_SOURCE_DIR}/examples)
-sphs_add_validation_run(sod_1d ${ex}/sod_1d CHECKER ${check} sod @WORK@/output --max-l1-density 0.01)
+# Issue 5's "every run: mass conserved exactly, momentum to 1e-10 relative, energy to a
+# stated tolerance", from statistics.txt (sphs_validate conservation: momentum against
+# sqrt(2 M max E_kin), mass to round-off). The energy bounds are about 2x the measured
+# drifts (docs/validation.md, "Conservation"); Sedov's energy is the sedov check's.
+set(conserved --and conservation @WORK@/statistics.txt --max-momentum-drift 1e-10
+    --max-mass-drift 1e-14)
+sphs_add_validation_run(sod_1d ${ex}/sod_1d CHECKER ${check} sod @WORK@/output --max-l1-density 0.01
+  ${conserved} --max-drift 1e-3)
 sphs_add_validation_run(sod_1d_convergence ${ex}/sod_1d TIMEOUT 1200
   SWEEP Scene:particles_per_side 200 400 800
   CHECKER ${check} convergence sod L1_density 0.7 @RUNS@)
-sphs_add_validation_run(sod_3d ${ex}/sod_3d TIMEOUT 1200 CHECKER ${check} sod @WORK@/output)
-sphs_add_validation_run(sedov_2d ${ex}/sedov_2d CHECKER ${check} sedov @WORK@/output)
-sphs_add_validation_run(sedov_3d ${ex}/sedov_3d CHECKER ${check} sedov @WORK@/output)
+sphs_add_validation_run(sod_3d ${ex}/sod_3d TIMEOUT 1200 CHECKER ${check} sod @WORK@/output
+  ${conserved} --max-drift 1e-3)
+sphs_add_validation_run(sedov_2d ${ex}/sedov_2d CHECKER ${check} sedov @WORK@/output ${conserved})
+sphs_add_validation_run(sedov_3d ${ex}/sedov_3d CHECKER ${check} sedov @WORK@/output ${conserved})
 # Issue 5: SPHS/HOCT4's L1(v_phi) at t = 1 falls with slope <= -0.5 over 32, 64,
 # 128 and is below classic/cubic-48 (the BASELINE sweep) at every resolution.
 sphs_add_validation_run(gresho_2d_convergence ${ex}/gresho_2d TIMEOUT 5400
   SWEEP Scene:particles_per_side 32 64 128
   BASELINE SPH:scheme=classic SPH:kernel=cubic SPH:neighbours=48
   CHECKER ${check} convergence gresho L1_vphi 0.5 @RUNS@ --below @BASELINE_RUNS@)
-sphs_add_validation_run(noh_2d ${ex}/noh_2d CHECKER ${check} noh @WORK@/output)
-sphs_add_validation_run(noh_3d ${ex}/noh_3d CHECKER ${check} noh @WORK@/output)
+sphs_add_validation_run(noh_2d ${ex}/noh_2d CHECKER ${check} noh @WORK@/output
+  ${conserved} --max-drift 0.01)
+sphs_add_validation_run(noh_3d ${ex}/noh_3d CHECKER ${check} noh @WORK@/output
+  ${conserved} --max-drift 0.03)
 sphs_add_validation_run(kelvin_helmholtz_2d ${ex}/kelvin_helmholtz_2d TIMEOUT 1800
   CHECKER ${check} kelvin_helmholtz @WORK@/output)
 sphs_add_validation_run(kelvin_helmholtz_multimass_2d ${ex}/kelvin_helmholtz_multimass_2d
@@ -63,15 +73,17 @@ sphs_add_validation_run(blob_3d ${ex}/blob_3d TIMEOUT 1800 CHECKER ${check} blob
 # scripts/test.sh): the same checkers; the thresholds are the full ones unless a
 # comment gives the measurement behind a low-resolution bound.
 sphs_add_validation_run(sod_1d_400 ${ex}/sod_1d LABEL quick
-  CHECKER ${check} sod @WORK@/output --max-l1-density 0.01)
+  CHECKER ${check} sod @WORK@/output --max-l1-density 0.01 ${conserved} --max-drift 1e-3)
 sphs_add_validation_run(sedov_2d_32 ${ex}/sedov_2d LABEL quick
-  OVERRIDES Scene:particles_per_side=32 CHECKER ${check} sedov @WORK@/output)
+  OVERRIDES Scene:particles_per_side=32 CHECKER ${check} sedov @WORK@/output ${conserved})
 # Noh 2D at the example's own size (64 per box side 2, t = 0.6; 4 CPU-s) with the
 # full checks: measured post-shock density 13.80 (13.8% below 16, bound 15%), 0 NaN.
-sphs_add_validation_run(noh_2d_64 ${ex}/noh_2d LABEL quick CHECKER ${check} noh @WORK@/output)
+sphs_add_validation_run(noh_2d_64 ${ex}/noh_2d LABEL quick CHECKER ${check} noh @WORK@/output
+  ${conserved} --max-drift 0.01)
 # Gresho 32^2 to t = 1 (3 CPU-s). Measured L1(v_phi) 0.0769 (SPHS/HOCT4, the
 # Balsara-limited floor of decision 11.17); bound 0.088 (15% above it), below
 # classic/cubic-48's 0.1047 at this size. It fails with the unscaled floor
 # (SPH:alpha_min_balsara=false: 0.1308) and with alpha = 1 everywhere (0.232).
 sphs_add_validation_run(gresho_2d_32 ${ex}/gresho_2d LABEL quick
-  OVERRIDES Scene:particles_per_side=32 CHECKER ${check} gresho @WORK@/output --max-l1 0.088)
+  OVERRIDES Scene:particles_per_side=32 CHECKER ${check} gresho @WORK@/output --max-l1 0.088
+  ${conserved} --max-drift 1e-4)
