@@ -408,7 +408,16 @@ int command_run(const Parameters& params, const RunOptions& options) {
         ++next_snap;
       }
       if (stats_dt > 0.0) {
-        while (next_stats <= horizon * (1 + 1e-14) && next_stats <= tl.time_end * (1 + 1e-14)) {
+        // A statistics time that is the end of the coming step is written after that
+        // step, not drifted into before it: then the particles that end their steps there
+        // are closed (kicked) rather than predicted, and at a time where all of them end
+        // a step the totals are those of the synchronised state (with
+        // TimeIntegration:conservative_pairs its momentum and mass are conserved to
+        // round-off; drifted into, every particle is a prediction).
+        const auto due = [&](double t) {
+          return sim->finished() ? t <= horizon * (1 + 1e-14) : t < horizon * (1 - 1e-14);
+        };
+        while (due(next_stats) && next_stats <= tl.time_end * (1 + 1e-14)) {
           write_stats(std::max(next_stats, sim->time()));
           next_stats =
               tl.time_begin + stats_dt * std::round((next_stats - tl.time_begin) / stats_dt + 1.0);
