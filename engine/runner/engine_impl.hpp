@@ -73,7 +73,10 @@
 //     particle's sum at once and defers the rest to the particle's next closing kick
 //     (why: kick2_cell). Every pair thus gives both particles +-F_ij W_ij for every
 //     evaluation: at a time where every particle has closed its step (the run's end)
-//     momentum and mass are conserved to round-off.
+//     momentum and mass are conserved to round-off. Multimass, F_ij is the pair's
+//     momentum rate m_i a_ij + mdot_ij v_i with the predicted m, v of the force loop, both
+//     in the kicks (Field::momentum_rate) and in the impulses (momenta, not velocity
+//     changes; force_rates), so that it cancels pair by pair.
 //   - The force loop is not filtered: the rates of i sum all its pairs (the reaction
 //     corrects the kicks), so the prediction of a particle (drift: v + a dt) and its
 //     positions are those of the plain scheme up to the corrections; the prediction is
@@ -85,7 +88,12 @@
 //     reads the predicted instead of the closed mass).
 //   Not conserved: a limiter wake-up takes back part of a sleeping particle's opening
 //   kick after its partners received their share of its pairs (no per-pair record is
-//   kept); the error is that of the woken particles' undone half kicks.
+//   kept); the error is that of the woken particles' undone half kicks, and those are
+//   not even right for the woken particle: the undo takes back its own rate of every
+//   pair, including the pairs the reaction had already cut to a shorter partner's step
+//   (measured: ConservativePairs.SphsLimiterWakeUpsMeasured, 94 wake-ups, momentum 3.1e-5
+//   on against 6.0e-6 off; decision 11.18). An exact fix needs, at the wake-up, each
+//   pair's force at the opening kick, i.e. a per-pair record.
 #pragma once
 
 #include <algorithm>
@@ -975,26 +983,32 @@ class Engine final : public Simulation {
 
   // The rates (dv/dt, dA/dt, dm/dt) the scheme's add + finish make of one force sum
   // for x, through x's own rate fields (saved and restored: no other task reads them
-  // while the reaction tasks of x's cell run, see the graph).
+  // while the reaction tasks of x's cell run, see the graph). Multimass, the first three
+  // are d(m v)/dt = m dv/dt + dm/dt v of x's predicted m, v (Field::momentum_rate, what
+  // the kicks integrate: kick_drift.hpp), so that the pairs' momentum terms cancel.
   void force_rates(typename Scheme::View& v, std::size_t x, const auto& sums,
                    double (&out)[impulse_components]) {
     ParticleData& p = *p_;
-    const bool mm = p.has(Field::mass_rate);
-    double saved[6];
+    const bool mm = p.has(Field::mass_rate), multimass = p.has(Field::mass_full);
+    const Field dv = multimass ? Field::momentum_rate : Field::acceleration;
+    double saved[9];
     for (int d = 0; d < 3; ++d) saved[d] = p.at(Field::acceleration, x, d);
     saved[3] = p.at(Field::entropy_rate, x);
     saved[4] = mm ? p.at(Field::mass_rate, x) : 0.0;
     saved[5] = p.at(Field::signal_velocity, x);
+    for (int d = 0; d < 3; ++d) saved[6 + d] = multimass ? p.at(Field::momentum_rate, x, d) : 0.0;
     scheme_.reset(ForceLoop{}, p, x);
     scheme_.add(ForceLoop{}, v, x, sums);
     scheme_.finish(ForceLoop{}, p, x);
-    for (int d = 0; d < 3; ++d) out[d] = p.at(Field::acceleration, x, d);
+    for (int d = 0; d < 3; ++d) out[d] = p.at(dv, x, d);
     out[3] = p.at(Field::entropy_rate, x);
     out[4] = mm ? p.at(Field::mass_rate, x) : 0.0;
     for (int d = 0; d < 3; ++d) p.at(Field::acceleration, x, d) = saved[d];
     p.at(Field::entropy_rate, x) = saved[3];
     if (mm) p.at(Field::mass_rate, x) = saved[4];
     p.at(Field::signal_velocity, x) = saved[5];
+    if (multimass)
+      for (int d = 0; d < 3; ++d) p.at(Field::momentum_rate, x, d) = saved[6 + d];
   }
 
   // impulse_[x] += sum over classes of c (time_base/2) x (rates(sums) - rates(0)): the

@@ -63,6 +63,7 @@ enum class Field : unsigned {
   mass_full,          // 1, mass at the last full kick (multimass: SPHS mass dissipation)
   density_mass_rate,  // 1, sum_j (dm_j/dt) W(r_ij, H_i): rho's rate from mass dissipation
   kicked_mass_rate,   // 1, dm/dt of the last kick (read by the gradient loop, not by the force)
+  momentum_rate,      // 3, d(m v)/dt = m a + (dm/dt) v at force time (multimass; kick_drift.hpp)
 
   count_  // number of fields; keep last
 };
@@ -112,6 +113,7 @@ constexpr std::array<FieldInfo, field_count> field_table() {
       {Field::mass_full, "mass_full", 1},
       {Field::density_mass_rate, "density_mass_rate", 1},
       {Field::kicked_mass_rate, "kicked_mass_rate", 1},
+      {Field::momentum_rate, "momentum_rate", 3},
   }};
 }
 

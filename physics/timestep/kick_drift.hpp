@@ -33,13 +33,21 @@
 // and snapshots read, so mass, velocity and entropy are predicted to the same time).
 // The kick updates the conserved quantities m v and m A (m u at the fixed density of
 // a kick) and divides by the new mass m' = m + dm/dt dt:
-//   v' = v + a dt m/m',   A' = A + dA/dt dt m/m',
-// i.e. (m v)' = m v + (m a + mdot v) dt and (m A)' = m A + (m dA/dt + mdot A) dt.
-// With mdot = 0 it is the kick above. With the donor-cell exchange it makes one
-// kick an exact mass-weighted mixing however much mass a light particle receives
-// (in dt >> m: the receiver's u' = [(m - out dt) u + in dt u_donor]/m' > 0), where
-// v + a dt, A + dA/dt dt overshoot (to negative A at 1:1000). The floor applies to
-// the conserved m A: it acts when (m A)' < m A / 2 and then sets (m A)' = m A / 2.
+//   (m v)' = m v + dp/dt dt,      A' = A + dA/dt dt m/m',
+// i.e. (m A)' = m A + (m dA/dt + mdot A) dt. The momentum rate
+//   dp/dt = m a + mdot v         (Field::momentum_rate, store_momentum_rate)
+// is formed once, by the scheme's force finish, from the PREDICTED m and v the force
+// loop read: the pair terms (pressure m_i m_j (...), the donor cell's mdot (v_d - v_r)
+// to the receiver) cancel pairwise in sum_i (m a + mdot v) only with the m and v they
+// were formed with, not with the kick state m_full, v_full (which differ from the
+// prediction by O(dt) and which the closing kick overwrites before the opening one
+// runs). Both kicks, the wake-up's undo and the drift use that stored rate, so total
+// momentum changes by sum_i dp_i/dt dt = 0 to round-off per common step (decision
+// 11.18). With mdot = 0 it is the kick above. With the donor-cell exchange one kick is
+// a mass-weighted mixing however much mass a light particle receives (in dt >> m: the
+// receiver's u' = [(m - out dt) u + in dt u_donor]/m' > 0), where v + a dt,
+// A + dA/dt dt overshoot (to negative A at 1:1000). The floor applies to the
+// conserved m A: it acts when (m A)' < m A / 2 and then sets (m A)' = m A / 2.
 // The drift predicts v and A the same way from the predicted mass.
 #pragma once
 
@@ -78,6 +86,39 @@ inline double mass_kick_factor(const ParticleData& p, Field m_field, std::size_t
   return mass_change_factor(p.at(m_field, i), p.at(Field::mass_rate, i) * dt);
 }
 
+// d(m v)/dt = m a + (dm/dt) v of particle i from its force rates and the predicted m, v
+// the force loop read (header comment): the scheme's force finish calls it (multimass).
+template <int Dim>
+inline void store_momentum_rate(ParticleData& p, std::size_t i) {
+  const double m = p.at(Field::mass, i), mdot = p.at(Field::mass_rate, i);
+  for (int d = 0; d < Dim; ++d)
+    p.at(Field::momentum_rate, i, d) =
+        m * p.at(Field::acceleration, i, d) + mdot * p.at(Field::velocity, i, d);
+}
+
+// v' with (m v)' = m v + dp and m' = m + dm, written v + (dp - dm v)/m' (a zero change
+// leaves v exact); m' <= 0 (the scheme's time step keeps m' > 0) divides by m instead.
+inline double kick_velocity(double v, double m, double dp, double dm) {
+  const double m_new = m + dm;
+  return v + (dp - dm * v) / (m_new > 0.0 ? m_new : m);
+}
+
+// Component d of i's velocity v (kick state or prediction) kicked over dt (< 0: taken
+// back), with the mass field m_field of the same state. Multimass: (m v)' = m v +
+// dp/dt dt with the stored momentum rate (header comment). Fixed masses, and a particle
+// that exchanges no mass (dm/dt = 0 exactly: dp/dt = m a, the same kick up to rounding):
+// per unit mass, dp/dt = a and dm = 0, i.e. v + a dt; through kick_velocity a dt is
+// rounded before the addition whatever the compiler contracts (dp - 0 v is dp), as the
+// plain kick always rounded it, so such runs (classic, SPHS at equal masses) are bit for
+// bit those of v + a dt.
+inline double kicked_velocity(const ParticleData& p, Field m_field, std::size_t i, int d, double v,
+                              double dt) {
+  if (p.has(Field::mass_full) && p.at(Field::mass_rate, i) != 0.0)
+    return kick_velocity(v, p.at(m_field, i), p.at(Field::momentum_rate, i, d) * dt,
+                         p.at(Field::mass_rate, i) * dt);
+  return kick_velocity(v, 1.0, p.at(Field::acceleration, i, d) * dt, 0.0);
+}
+
 // A' from A, dA = dA/dt dt and f = m/m' (conserved m A; floor on it, header comment).
 inline double kick_entropy(double A, double dA, double f) {
   // (m A)' / m = A + dA/dt dt + (mdot dt/m) A = A/f + dA; floor when < A/2.
@@ -86,16 +127,17 @@ inline double kick_entropy(double A, double dA, double f) {
 
 template <int Dim>
 inline void kick_core(ParticleData& p, std::size_t i, double dt, KickHalf half) {
+  const bool multimass = p.has(Field::mass_full);
   const double f = mass_kick_factor(p, Field::mass_full, i, dt);
   for (int d = 0; d < Dim; ++d) {
     double& v_full = p.at(Field::velocity_full, i, d);
-    v_full += p.at(Field::acceleration, i, d) * dt * f;
+    v_full = kicked_velocity(p, Field::mass_full, i, d, v_full, dt);
     if (half == KickHalf::closing) p.at(Field::velocity, i, d) = v_full;
   }
   double& A_full = p.at(Field::entropy_full, i);
   A_full = kick_entropy(A_full, p.at(Field::entropy_rate, i) * dt, f);
   if (half == KickHalf::closing) p.at(Field::entropy, i) = A_full;
-  if (p.has(Field::mass_full)) {
+  if (multimass) {
     double& m_full = p.at(Field::mass_full, i);
     m_full += p.at(Field::mass_rate, i) * dt;
     if (half == KickHalf::closing) p.at(Field::mass, i) = m_full;
@@ -106,9 +148,11 @@ inline void kick_core(ParticleData& p, std::size_t i, double dt, KickHalf half) 
 // line give particle i at one instant (TimeIntegration:conservative_pairs,
 // engine_impl.hpp), to the kick state and to the prediction alike (the engine applies it
 // right after a closing kick, which has made the one the other). Applied as a kick of
-// rates dv, dA, dm over a unit time: multimass, (m v)' = m v + m dv + dm v and
-// (m A)' = m A + m dA + dm A, with the kick's entropy floor.
-inline constexpr std::size_t impulse_components = 5;  // dv[3], dA, dm
+// rates dv, dA, dm over a unit time. Multimass, the first three are the momentum
+// change dp = m dv + dm v formed with the predicted m, v the pairs were evaluated with
+// (as Field::momentum_rate; header comment), applied as (m v)' = m v + dp, and
+// (m A)' = m A + m dA + dm A with the kick's entropy floor.
+inline constexpr std::size_t impulse_components = 5;  // dv[3] (multimass dp[3]), dA, dm
 template <int Dim>
 inline void apply_impulse(ParticleData& p, std::size_t i,
                           const double (&impulse)[impulse_components]) {
@@ -116,14 +160,21 @@ inline void apply_impulse(ParticleData& p, std::size_t i,
   if (p.has(Field::mass_full)) {
     double& m_full = p.at(Field::mass_full, i);
     double& m = p.at(Field::mass, i);
+    for (int d = 0; d < Dim; ++d) {
+      double& v_full = p.at(Field::velocity_full, i, d);
+      double& v = p.at(Field::velocity, i, d);
+      v_full = kick_velocity(v_full, m_full, impulse[d], impulse[4]);
+      v = kick_velocity(v, m, impulse[d], impulse[4]);
+    }
     f_full = mass_change_factor(m_full, impulse[4]);
     f = mass_change_factor(m, impulse[4]);
     m_full += impulse[4];
     m += impulse[4];
-  }
-  for (int d = 0; d < Dim; ++d) {
-    p.at(Field::velocity_full, i, d) += impulse[d] * f_full;
-    p.at(Field::velocity, i, d) += impulse[d] * f;
+  } else {
+    for (int d = 0; d < Dim; ++d) {
+      p.at(Field::velocity_full, i, d) += impulse[d];
+      p.at(Field::velocity, i, d) += impulse[d];
+    }
   }
   double& A_full = p.at(Field::entropy_full, i);
   A_full = kick_entropy(A_full, impulse[3], f_full);
@@ -132,13 +183,16 @@ inline void apply_impulse(ParticleData& p, std::size_t i,
 }
 
 // Take back dt_undo of an opening kick (the time-step limiter's wake-up, physics.md
-// 7.4): v_full -= a dt_undo m/m', A_full -= dA/dt dt_undo m/m', m_full -= mdot dt_undo
-// with m' = m_full - mdot dt_undo; no floor. The predicted v, A, m stay.
+// 7.4): v_full -= a dt_undo (multimass: (m v)_full -= dp/dt dt_undo),
+// A_full -= dA/dt dt_undo m/m', m_full -= mdot dt_undo with m' = m_full - mdot dt_undo;
+// no floor. The predicted v, A, m stay.
 template <int Dim>
 inline void undo_kick_core(ParticleData& p, std::size_t i, double dt_undo) {
   const double f = mass_kick_factor(p, Field::mass_full, i, -dt_undo);
-  for (int d = 0; d < Dim; ++d)
-    p.at(Field::velocity_full, i, d) -= p.at(Field::acceleration, i, d) * dt_undo * f;
+  for (int d = 0; d < Dim; ++d) {
+    double& v_full = p.at(Field::velocity_full, i, d);
+    v_full = kicked_velocity(p, Field::mass_full, i, d, v_full, -dt_undo);
+  }
   p.at(Field::entropy_full, i) -= p.at(Field::entropy_rate, i) * dt_undo * f;
   if (p.has(Field::mass_full)) p.at(Field::mass_full, i) -= p.at(Field::mass_rate, i) * dt_undo;
 }
@@ -148,7 +202,8 @@ inline void drift_core(ParticleData& p, std::size_t i, double dt) {
   const double f = mass_kick_factor(p, Field::mass, i, dt);
   for (int d = 0; d < Dim; ++d) {
     p.at(Field::position, i, d) += p.at(Field::velocity_full, i, d) * dt;
-    p.at(Field::velocity, i, d) += p.at(Field::acceleration, i, d) * dt * f;
+    double& v = p.at(Field::velocity, i, d);
+    v = kicked_velocity(p, Field::mass, i, d, v, dt);  // the kick's rate, predicted mass
   }
   double& A = p.at(Field::entropy, i);
   A = kick_entropy(A, p.at(Field::entropy_rate, i) * dt, f);  // same floor as the kick

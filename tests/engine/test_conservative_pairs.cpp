@@ -1,13 +1,17 @@
 // TimeIntegration:conservative_pairs (engine_impl.hpp, CONSERVATIVE PAIRS): with
 // particles on several time bins, total momentum (and, in a multimass SPHS box, total
 // mass) is conserved to round-off with the option on; with it off the same runs drift
-// by many orders of magnitude more (so the checks can fail). Also: the option keeps
-// the run independent of the thread count.
+// by many orders of magnitude more (so the checks can fail). Multimass momentum also
+// on one common step, with or without the option (the kick's momentum rate,
+// kick_drift.hpp). Also: the option keeps the run independent of the thread count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
+#include <vector>
 
 #include "engine_test_util.hpp"
 #include "hydro/classic/classic_scheme.hpp"
@@ -36,8 +40,35 @@ class ThreeBins : public Base {
 using Classic3 = ThreeBins<ClassicScheme<2, CubicKernel>>;
 using Sphs3 = ThreeBins<SphsScheme<2, CubicKernel>>;
 
-EngineSettings settings(int threads, bool conservative) {
+// Every particle on dt_max / 4 (shorter than the Courant step of all of them here).
+template <class Base>
+class OneBin : public Base {
+ public:
+  using Base::Base;
+  double timestep(const ParticleData& p, std::size_t i) const {
+    return std::min(dt_max / 4.0, double(Base::timestep(p, i)));
+  }
+};
+using Sphs1 = OneBin<SphsScheme<2, CubicKernel>>;
+
+// dt_max / 8 in the bands 0 <= x < 1/4 and 1/2 <= x < 3/4, dt_max elsewhere (a ratio of
+// 8, above the limiter's factor of 4). In a gas streaming along x the bands sweep through
+// it, and a particle entering a short band wakes its long-step neighbours.
+template <class Base>
+class BandBins : public Base {
+ public:
+  using Base::Base;
+  double timestep(const ParticleData& p, std::size_t i) const {
+    const double x = p.at(Field::position, i, 0);
+    const bool short_band = static_cast<long>(std::floor(4.0 * (x - std::floor(x)))) % 2 == 0;
+    return std::min(short_band ? dt_max / 8.0 : dt_max, double(Base::timestep(p, i)));
+  }
+};
+using SphsBands = BandBins<SphsScheme<2, CubicKernel>>;
+
+EngineSettings settings(int threads, bool conservative, bool limiter = true) {
   EngineSettings es;
+  es.time.limiter = limiter;
   es.threads = threads;
   es.smoothing.neighbours = 20;
   es.smoothing.tolerance = 1e-6;
@@ -86,21 +117,32 @@ struct Drift {
   double mass = 0.0;      // |M_end - M_0| / M_0
   double energy = 0.0;    // (E_end - E_0) / E_0
   int bins = 0;           // time bins in use at the end
+  int wakeups = 0;        // particles woken by the limiter (at least; engine_impl.hpp)
 };
 
 // Runs to time_end (every particle synchronised there) and measures the drift.
 template <class Scheme>
-Drift run(const Scheme& scheme, const ParticleData& ic, bool conservative, int threads = 1) {
+Drift run(const Scheme& scheme, const ParticleData& ic, bool conservative, int threads = 1,
+          bool limiter = true) {
   const Box box = test::unit_box(2, true);
-  Engine<Scheme> sim(scheme, ic, box, settings(threads, conservative));
+  Engine<Scheme> sim(scheme, ic, box, settings(threads, conservative, limiter));
   sim.start(true);
   const Totals t0 = totals(sim.particles());
-  while (!sim.finished()) sim.step();
+  Drift d;
+  std::vector<char> woken(ic.size() + 1, 0);  // by id (1..n): flagged after the last step
+  while (!sim.finished()) {
+    sim.step();
+    const ParticleData& q = sim.particles();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      char& w = woken[static_cast<std::size_t>(q.id()[i])];
+      d.wakeups += q.wakeup()[i] != 0 && !w;
+      w = q.wakeup()[i] != 0;
+    }
+  }
   const ParticleData& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
     EXPECT_EQ(sim.ti_end()[i], sim.ti_current()) << "not synchronised at the end";
   const Totals t1 = totals(p);
-  Drift d;
   d.momentum = std::hypot(t1.momentum[0] - t0.momentum[0], t1.momentum[1] - t0.momentum[1]) /
                t0.momentum_scale;
   d.mass = std::fabs(t1.mass - t0.mass) / t0.mass;
@@ -118,40 +160,95 @@ void report(const char* what, const Drift& off, const Drift& on) {
       what, off.momentum, on.momentum, off.mass, on.mass, off.energy, on.energy, on.bins);
 }
 
-// The run with the option off and on: `conserved` (Drift::momentum or Drift::mass)
-// below `bound` with it on, and 1e3 times that with it off (else the test could not
-// tell).
+// A conserved quantity (Drift::momentum or Drift::mass) and its bound with the option on.
+struct Conserved {
+  double Drift::*drift;
+  double bound;
+};
+
+// The run with the option off and on: every `conserved` below its bound with it on,
+// and 1e3 times that with it off (else the test could not tell).
 template <class Scheme>
-void expect_conserved(const char* what, const Scheme& scheme, double Drift::*conserved,
-                      double bound) {
+void expect_conserved(const char* what, const Scheme& scheme,
+                      std::initializer_list<Conserved> conserved) {
   const ParticleData ic = initial_conditions(scheme.fields());
   const Drift off = run(scheme, ic, false);
   const Drift on = run(scheme, ic, true);
   report(what, off, on);
   EXPECT_GE(on.bins, 3);
-  EXPECT_LT(on.*conserved, bound) << "off: " << off.*conserved;
-  EXPECT_GT(off.*conserved, 1e3 * on.*conserved) << "the test would not see a drift";
+  for (const Conserved& c : conserved) {
+    EXPECT_LT(on.*c.drift, c.bound) << "off: " << off.*c.drift;
+    EXPECT_GT(off.*c.drift, 1e3 * on.*c.drift) << "the test would not see a drift";
+  }
 }
 
 TEST(ConservativePairs, ClassicMomentumOnThreeBins) {
   const Classic3 scheme(ClassicParameters{}, EquationOfState::ideal_gas(5.0 / 3.0));
-  expect_conserved("classic", scheme, &Drift::momentum, 1e-12);
+  expect_conserved("classic", scheme, {{&Drift::momentum, 1e-12}});
 }
 
 TEST(ConservativePairs, SphsMomentumOnThreeBins) {
   SphsParameters params;
   params.mass_dissipation = false;  // fixed masses (see the multimass test below)
   const Sphs3 scheme(params, EquationOfState::ideal_gas(5.0 / 3.0));
-  expect_conserved("sphs", scheme, &Drift::momentum, 1e-12);
+  expect_conserved("sphs", scheme, {{&Drift::momentum, 1e-12}});
 }
 
-// Mass only: multimass momentum is not exact even on a common step (the kick's
-// m_full a + mdot v_full against pair terms formed with the predicted m, v).
-TEST(ConservativePairs, SphsMultimassMassOnThreeBins) {
+// Mass and momentum: the kicks integrate d(m v)/dt formed with the predicted m, v the
+// pair terms were formed with, and the reaction's impulses are momenta of that state
+// (kick_drift.hpp); with the kick state m_full a + mdot v_full instead, 1.4e-5.
+TEST(ConservativePairs, SphsMultimassMassAndMomentumOnThreeBins) {
   SphsParameters params;
   params.mass_dissipation = true;  // the masses differ by up to 20%: dm/dt != 0
   const Sphs3 scheme(params, EquationOfState::ideal_gas(5.0 / 3.0));
-  expect_conserved("sphs multimass", scheme, &Drift::mass, 1e-14);
+  expect_conserved("sphs multimass", scheme, {{&Drift::mass, 1e-14}, {&Drift::momentum, 1e-15}});
+}
+
+// One common step for everybody: every pair is integrated alike without the option, so
+// multimass momentum is conserved to round-off either way (the kick alone; with
+// m_full a + mdot v_full in the kick instead of the force time's m a + mdot v, 1.7e-5).
+TEST(ConservativePairs, SphsMultimassMomentumOnOneBin) {
+  SphsParameters params;
+  params.mass_dissipation = true;
+  const Sphs1 scheme(params, EquationOfState::ideal_gas(5.0 / 3.0));
+  const ParticleData ic = initial_conditions(scheme.fields());
+  const Drift off = run(scheme, ic, false);
+  const Drift on = run(scheme, ic, true);
+  report("sphs multimass, one bin", off, on);
+  EXPECT_EQ(on.bins, 1);
+  EXPECT_LT(off.momentum, 1e-15);
+  EXPECT_LT(on.momentum, 1e-15);
+}
+
+// A limiter wake-up takes back part of a sleeping particle's opening kick after its
+// partners received their share of its pairs (engine_impl.hpp, CONSERVATIVE PAIRS: not
+// conserved). Measured here (printed), SPHS with fixed and with exchanged masses
+// streaming through bands of bins: round-off without the limiter (checked), the
+// wake-ups' error with it.
+template <class Scheme>
+void measure_wake_ups(const char* what, const Scheme& scheme) {
+  ParticleData ic = initial_conditions(scheme.fields());
+  for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
+  const Drift off = run(scheme, ic, false);
+  const Drift on = run(scheme, ic, true);
+  const Drift no_limiter = run(scheme, ic, true, 1, false);
+  char label[96];
+  std::snprintf(label, sizeof label, "%s, limiter (%d wake-ups)", what, on.wakeups);
+  report(label, off, on);
+  std::snprintf(label, sizeof label, "%s, no limiter", what);
+  report(label, no_limiter, no_limiter);
+  EXPECT_GT(on.wakeups, 0) << "no wake-up: the test measures nothing";
+  EXPECT_EQ(no_limiter.wakeups, 0);
+  EXPECT_LT(no_limiter.momentum, 1e-14);
+  EXPECT_LT(no_limiter.mass, 1e-14);
+}
+
+TEST(ConservativePairs, SphsLimiterWakeUpsMeasured) {
+  SphsParameters params;
+  params.mass_dissipation = false;
+  measure_wake_ups("sphs", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
+  params.mass_dissipation = true;
+  measure_wake_ups("sphs multimass", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
 }
 
 TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {

@@ -54,7 +54,7 @@ TEST(TimeIntegration, SphsAlphaDecaysExponentiallyToTarget) {
 
 TEST(TimeIntegration, SphsMassKickConservesMomentumAndEntropyMass) {
   // The multimass kick (kick_drift.hpp, decision 11.16): the mass has a KDK state;
-  // the kick updates m v and m A: v' = v + a dt m/m', A' = A + dA/dt dt m/m'.
+  // the kick updates m v and m A: (m v)' = m v + dp/dt dt, A' = A + dA/dt dt m/m'.
   const SphsScheme<2, CubicKernel> s(SphsParameters{}, test::gas());
   ParticleData p(1, s.fields());
   p.at(Field::mass, 0) = 1.0;
@@ -68,6 +68,7 @@ TEST(TimeIntegration, SphsMassKickConservesMomentumAndEntropyMass) {
   p.at(Field::mass_rate, 0) = in;
   p.at(Field::entropy_rate, 0) = in * (0.02 - 2.0);
   p.at(Field::acceleration, 0, 0) = in * (3.0 - 0.0);  // donor velocity 3, own 0
+  store_momentum_rate<2>(p, 0);                        // dp/dt = m a + mdot v = in * 3
   kick<2>(s, p, 0, dt, KickHalf::opening);
   EXPECT_DOUBLE_EQ(p.at(Field::mass_full, 0), 10.0);
   EXPECT_DOUBLE_EQ(p.at(Field::mass, 0), 1.0);  // opening kick: prediction untouched
@@ -79,9 +80,11 @@ TEST(TimeIntegration, SphsMassKickConservesMomentumAndEntropyMass) {
   p.at(Field::mass_rate, 0) = -0.5;
   p.at(Field::entropy_rate, 0) = 0.0;
   p.at(Field::acceleration, 0, 0) = 0.0;
+  store_momentum_rate<2>(p, 0);
   kick<2>(s, p, 0, dt, KickHalf::closing);
   EXPECT_DOUBLE_EQ(p.at(Field::mass, 0), 9.95);
   EXPECT_NEAR(p.at(Field::entropy, 0), (1.0 * 2.0 + 9.0 * 0.02) / 10.0, 1e-14);  // donor: A kept
+  EXPECT_NEAR(p.at(Field::velocity, 0, 0), 9.0 * 3.0 / 10.0, 1e-14);             // ... and v
 }
 
 TEST(TimeIntegration, SphsGradientFinishRaisesAlphaInstantly) {

@@ -19,7 +19,8 @@
 //             plus the momentum and entropy terms of the mass exchange (6.6: donor cell,
 //             decision 11.16, by default; or the pair-mean form, 11.12; or eqs. 39-40).
 //   kick      alpha decays towards max(alpha_loc, alpha_min f_B) with tau = H/(ell v_max) (6.3);
-//             m += dm/dt dt with v and A, in kick_core (physics.md 7.1, kick_drift.hpp).
+//             m += dm/dt dt with v and A, in kick_core (physics.md 7.1, kick_drift.hpp),
+//             which integrates m v with the momentum rate the force finish stores.
 #pragma once
 
 #include <algorithm>
@@ -38,6 +39,7 @@
 #include "kernels/kernel.hpp"
 #include "kernels/lattice_bias.hpp"
 #include "particles/particle_data.hpp"
+#include "timestep/kick_drift.hpp"
 #include "timestep/timestep.hpp"
 
 namespace sphs {
@@ -149,8 +151,8 @@ class SphsScheme {
            Field::velocity_gradient, Field::grad_div_velocity, Field::gradient_moments,
            Field::gradient_rhs, Field::viscosity_alpha, Field::viscosity_alpha_local});
     if (params_.mass_dissipation)
-      f.add(
-          {Field::mass_rate, Field::mass_full, Field::density_mass_rate, Field::kicked_mass_rate});
+      f.add({Field::mass_rate, Field::mass_full, Field::density_mass_rate, Field::kicked_mass_rate,
+             Field::momentum_rate});
     if (params_.weighted_density) f.add(Field::pressure_weighted_sum);
     if (params_.energy_consistent) f.add({Field::density_dh, Field::grad_h_factor});
     return f;
@@ -473,6 +475,9 @@ class SphsScheme {
           (eos_.gamma - 1.0) * p.at(Field::entropy, i) / rho * p.at(Field::density_mass_rate, i);
     }
     if (isothermal) rate = 0.0;  // no entropy equation for the isothermal EoS
+    // The kick integrates d(m v)/dt = m a + mdot v formed now, with the predicted m and
+    // v the pairs were evaluated with: only these cancel pair by pair (kick_drift.hpp).
+    if (params_.mass_dissipation) store_momentum_rate<Dim>(p, i);
   }
 
   // ---- time integration ----------------------------------------------------
