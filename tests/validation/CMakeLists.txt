@@ -64,9 +64,9 @@ sphs_add_validation_run(noh_2d ${ex}/noh_2d CHECKER ${check} noh @WORK@/output
 sphs_add_validation_run(noh_3d ${ex}/noh_3d CHECKER ${check} noh @WORK@/output
   ${conserved} --max-drift 0.03)
 sphs_add_validation_run(kelvin_helmholtz_2d ${ex}/kelvin_helmholtz_2d TIMEOUT 1800
-  CHECKER ${check} kelvin_helmholtz @WORK@/output)
+  CHECKER ${check} kelvin_helmholtz @WORK@/output ${conserved} --max-drift 1e-4)
 sphs_add_validation_run(kelvin_helmholtz_multimass_2d ${ex}/kelvin_helmholtz_multimass_2d
-  TIMEOUT 1800 CHECKER ${check} mixing @WORK@/output)
+  TIMEOUT 1800 CHECKER ${check} mixing @WORK@/output ${conserved} --max-drift 0.006)
 sphs_add_validation_run(blob_3d ${ex}/blob_3d TIMEOUT 1800 CHECKER ${check} blob @WORK@/output)
 
 # Quick low-resolution copies in the default run (label `quick`, not excluded by
