@@ -23,48 +23,43 @@ namespace {
 
 using test::Layout;
 
-// A scheme whose time step is its Courant step capped by a bin chosen by the
-// particle's id: id % 3 = 0, 1, 2 on dt_max, dt_max / 2, dt_max / 4 (a ratio of 4
-// between neighbours: the limiter wakes nobody), so every pair of bins meets.
 constexpr double dt_max = 2e-3;
 
-template <class Base>
-class ThreeBins : public Base {
+// A scheme whose time step is the shorter of its Courant step and a rule's forced step.
+template <class Base, class ForcedStep>
+class ForcedSteps : public Base {
  public:
   using Base::Base;
   double timestep(const ParticleData& p, std::size_t i) const {
-    const double forced = dt_max / double(1 << (p.id()[i] % 3));
-    return std::min(forced, double(Base::timestep(p, i)));
+    return std::min(ForcedStep{}(p, i), double(Base::timestep(p, i)));
   }
 };
-using Classic3 = ThreeBins<ClassicScheme<2, CubicKernel>>;
-using Sphs3 = ThreeBins<SphsScheme<2, CubicKernel>>;
 
+// Three bins by the particle's id: id % 3 = 0, 1, 2 on dt_max, dt_max / 2, dt_max / 4 (a
+// ratio of 4 between neighbours: the limiter wakes nobody), so every pair of bins meets.
+struct ThreeBins {
+  double operator()(const ParticleData& p, std::size_t i) const {
+    return dt_max / double(1 << (p.id()[i] % 3));
+  }
+};
 // Every particle on dt_max / 4 (shorter than the Courant step of all of them here).
-template <class Base>
-class OneBin : public Base {
- public:
-  using Base::Base;
-  double timestep(const ParticleData& p, std::size_t i) const {
-    return std::min(dt_max / 4.0, double(Base::timestep(p, i)));
-  }
+struct OneBin {
+  double operator()(const ParticleData&, std::size_t) const { return dt_max / 4.0; }
 };
-using Sphs1 = OneBin<SphsScheme<2, CubicKernel>>;
-
 // dt_max / 8 in the bands 0 <= x < 1/4 and 1/2 <= x < 3/4, dt_max elsewhere (a ratio of
 // 8, above the limiter's factor of 4). In a gas streaming along x the bands sweep through
 // it, and a particle entering a short band wakes its long-step neighbours.
-template <class Base>
-class BandBins : public Base {
- public:
-  using Base::Base;
-  double timestep(const ParticleData& p, std::size_t i) const {
+struct BandBins {
+  double operator()(const ParticleData& p, std::size_t i) const {
     const double x = p.at(Field::position, i, 0);
     const bool short_band = static_cast<long>(std::floor(4.0 * (x - std::floor(x)))) % 2 == 0;
-    return std::min(short_band ? dt_max / 8.0 : dt_max, double(Base::timestep(p, i)));
+    return short_band ? dt_max / 8.0 : dt_max;
   }
 };
-using SphsBands = BandBins<SphsScheme<2, CubicKernel>>;
+using Classic3 = ForcedSteps<ClassicScheme<2, CubicKernel>, ThreeBins>;
+using Sphs3 = ForcedSteps<SphsScheme<2, CubicKernel>, ThreeBins>;
+using Sphs1 = ForcedSteps<SphsScheme<2, CubicKernel>, OneBin>;
+using SphsBands = ForcedSteps<SphsScheme<2, CubicKernel>, BandBins>;
 
 EngineSettings settings(int threads, bool conservative, bool limiter = true) {
   EngineSettings es;
