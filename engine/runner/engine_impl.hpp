@@ -989,12 +989,13 @@ class Engine final : public Simulation {
   void force_rates(typename Scheme::View& v, std::size_t x, const auto& sums,
                    double (&out)[impulse_components]) {
     ParticleData& p = *p_;
-    const bool mm = p.has(Field::mass_rate), multimass = p.has(Field::mass_full);
+    // mass_rate, mass_full and momentum_rate come together (SPHS mass dissipation).
+    const bool multimass = p.has(Field::mass_full);
     const Field dv = multimass ? Field::momentum_rate : Field::acceleration;
     double saved[9];
     for (int d = 0; d < 3; ++d) saved[d] = p.at(Field::acceleration, x, d);
     saved[3] = p.at(Field::entropy_rate, x);
-    saved[4] = mm ? p.at(Field::mass_rate, x) : 0.0;
+    saved[4] = multimass ? p.at(Field::mass_rate, x) : 0.0;
     saved[5] = p.at(Field::signal_velocity, x);
     for (int d = 0; d < 3; ++d) saved[6 + d] = multimass ? p.at(Field::momentum_rate, x, d) : 0.0;
     scheme_.reset(ForceLoop{}, p, x);
@@ -1002,10 +1003,10 @@ class Engine final : public Simulation {
     scheme_.finish(ForceLoop{}, p, x);
     for (int d = 0; d < 3; ++d) out[d] = p.at(dv, x, d);
     out[3] = p.at(Field::entropy_rate, x);
-    out[4] = mm ? p.at(Field::mass_rate, x) : 0.0;
+    out[4] = multimass ? p.at(Field::mass_rate, x) : 0.0;
     for (int d = 0; d < 3; ++d) p.at(Field::acceleration, x, d) = saved[d];
     p.at(Field::entropy_rate, x) = saved[3];
-    if (mm) p.at(Field::mass_rate, x) = saved[4];
+    if (multimass) p.at(Field::mass_rate, x) = saved[4];
     p.at(Field::signal_velocity, x) = saved[5];
     if (multimass)
       for (int d = 0; d < 3; ++d) p.at(Field::momentum_rate, x, d) = saved[6 + d];

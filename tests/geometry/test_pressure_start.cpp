@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "geometry_util.hpp"
+#include "kernels/kernel_list.hpp"
 
 namespace sphs {
 namespace {
@@ -28,7 +29,7 @@ struct StartPressure {
 
 StartPressure start_contact(const char* scheme, const char* kernel, bool scheme_equilibrium) {
   const SchemeChoice choice = choice_of(2, scheme, kernel, 5.0 / 3.0);
-  const double neighbours = std::string(kernel) == "hoct4" ? 70.3 : 15.1;
+  const double neighbours = find_kernel(kernel)->recommended_neighbours_in(2);
   const InitialConditions ic =
       scene_ic("contact_2d", 2, 24, choice, neighbours,
                {{"Scene:scheme_equilibrium", scheme_equilibrium ? "true" : "false"}});
