@@ -86,14 +86,20 @@
 //     the reaction: end_force -> timestep -> [limiter] -> reaction -> kick2 -> kick1
 //     (kick2 and timestep only read and write i's own fields; SPHS's mass time step
 //     reads the predicted instead of the closed mass).
-//   Not conserved: a limiter wake-up takes back part of a sleeping particle's opening
-//   kick after its partners received their share of its pairs (no per-pair record is
-//   kept); the error is that of the woken particles' undone half kicks, and those are
-//   not even right for the woken particle: the undo takes back its own rate of every
-//   pair, including the pairs the reaction had already cut to a shorter partner's step
-//   (measured: ConservativePairs.SphsLimiterWakeUpsMeasured, 94 wake-ups, momentum 3.1e-5
-//   on against 6.0e-6 off; decision 11.18). An exact fix needs, at the wake-up, each
-//   pair's force at the opening kick, i.e. a per-pair record.
+//   - A limiter wake-up of x (kick1, wake_up) takes back the unused part of x's opening
+//     kick at t0 after x's partners z received their shares of x's pairs, whose weights
+//     the shorter step has changed: the pair's opening weight at t0 should have been
+//     min(n_x, n_z)/2 with the shortened steps n, not min(o_x, o_z)/2 with the kicked o
+//     (wake_part). There is no record of the pairs' forces at t0, so: the undo (x's own
+//     rates at t0: right for x's trajectory while it waits) is given back at the close of
+//     the shortened step through deferred_, and there the pair correction is taken from
+//     both particles with the forces of that time, c_xz -= (min(o) - min(n)) in the
+//     reaction loop (wake_correction; x also gathers from sleeping neighbours then,
+//     cell_wake_), and x's rate from no pair over the excess in kick2
+//     (wake_own_correction). The impulses stay antisymmetric (momentum and mass to
+//     round-off, ConservativePairs.SphsLimiterWakeUpsConserve); the woken particle and its
+//     partners differ from an exact per-pair undo by (dF/dt)(t - t0) x excess, the order
+//     of the deferred corrections above.
 #pragma once
 
 #include <algorithm>
@@ -168,7 +174,10 @@ class Engine final : public Simulation {
     counts_.resize(static_cast<std::size_t>(scheduler_.threads()));
     const std::size_t n = parts_.size();
     ti_end_.assign(n, 0);
-    if (settings_.time.conservative_pairs) deferred_.assign(impulse_components * n, 0.0);
+    if (settings_.time.conservative_pairs) {
+      deferred_.assign(impulse_components * n, 0.0);
+      wake_excess_.assign(n, 0);
+    }
     for (std::size_t i = 0; i < n; ++i) {
       parts_.ti_begin()[i] = 0;
       parts_.ti_drift()[i] = 0;
@@ -310,7 +319,10 @@ class Engine final : public Simulation {
     out.value<std::uint64_t>(rebuilds_);
     save_particles(out, parts_);
     out.vector(ti_end_);
-    if (settings_.time.conservative_pairs) out.vector(deferred_);
+    if (settings_.time.conservative_pairs) {
+      out.vector(deferred_);
+      out.vector(wake_excess_);
+    }
     space_.save_state(out);
   }
 
@@ -326,8 +338,10 @@ class Engine final : public Simulation {
     restore_particles(in, parts_, scheme_.fields());
     ti_end_ = in.vector<integertime_t>(parts_.size());
     // (A checkpoint of the other TimeIntegration:conservative_pairs setting does not read.)
-    if (settings_.time.conservative_pairs)
+    if (settings_.time.conservative_pairs) {
       deferred_ = in.vector<double>(impulse_components * parts_.size());
+      wake_excess_ = in.vector<integertime_t>(parts_.size());
+    }
     space_.restore_state(in, parts_.size());
     // A shorter time_end is fine as long as no particle's current step outlasts it.
     integertime_t latest = ti_current_;
@@ -428,6 +442,7 @@ class Engine final : public Simulation {
     const std::vector<std::size_t> order = space_.rebuild(parts_, box_, ss);
     permute_rows(ti_end_, 1, order);
     if (!deferred_.empty()) permute_rows(deferred_, impulse_components, order);
+    if (!wake_excess_.empty()) permute_rows(wake_excess_, 1, order);
     new_bin_.assign(parts_.size(), 0);
     limited_bin_.assign(parts_.size(), 0);
     neighbour_bin_.assign(parts_.size(), -1);
@@ -612,6 +627,16 @@ class Engine final : public Simulation {
     // Conservative pairs in the passes that kick (not in snapshot or density passes).
     reaction_pass_ = settings_.time.conservative_pairs && (kicks2 || new_steps);
     if (reaction_pass_) impulse_.assign(impulse_width * p_->size(), 0.0);
+    // Cells closing a woken particle's step: their reaction tasks also run from
+    // sleeping neighbours (the wake-up's pair corrections, wake_correction).
+    cell_wake_.assign(nt, 0);
+    if (reaction_pass_ && settings_.time.limiter && !all_active_)
+      for (std::size_t t = 0; t < nt; ++t) {
+        if (!cell_active_[t]) continue;
+        const Cell& c = task_cell(static_cast<int>(t));
+        for (std::size_t i = c.begin; i < c.end && !cell_wake_[t]; ++i)
+          cell_wake_[t] = wake_pending(i);
+      }
     auto source_active = [&](const Task& task) {
       const int source = task.cj >= 0 ? task.cj : task.ci;
       return cell_active_[static_cast<std::size_t>(space_.cell(source).task_cell_id)] != 0;
@@ -625,7 +650,8 @@ class Engine final : public Simulation {
           return cell_drift_[t] != 0;
         case self:
         case pair:
-          if (task.subtype == reaction) return reaction_pass_ && source_active(task);
+          if (task.subtype == reaction)
+            return reaction_pass_ && (source_active(task) || cell_wake_[t]);
           return act && (task.subtype == density ? loops : grad_loops);
         case ghost:
           return act;
@@ -885,6 +911,7 @@ class Engine final : public Simulation {
   }
 
   void kick2_cell(int t) {
+    if (reaction_pass_ && !wake_excess_.empty()) wake_own_correction(task_cell(t));
     if (mode_ == Mode::step || mode_ == Mode::final_step)
       for_active(t, [&](std::size_t i) {
         const double dt = 0.5 * double(ti_end_[i] - p_->ti_begin()[i]) * time_base_;
@@ -944,6 +971,34 @@ class Engine final : public Simulation {
             std::min(step_opened(x), step_opened(y)) - step_opened(x)};
   }
 
+  // Wake-ups (header comment, "A limiter wake-up"). x closes now a step that the
+  // limiter shortened by wake_excess_[x] after its opening kick at t0 = ti_begin[x].
+  bool wake_pending(std::size_t x) const {
+    return !wake_excess_.empty() && wake_excess_[x] > 0 && ti_end_[x] == ti_current_;
+  }
+  // 2 x (the opening weight that the pair x-z got at t0) - 2 x (what it should have got
+  // with the shortened steps): min(o_x, o_z) - min(n_x, n_z), o the opening step at t0 as
+  // kicked, n as it became. z sleeping through t0 (began before): the pair was on x's
+  // time line, o_z = n_z = infinity. z began after t0: its step at t0 (if any) ended by
+  // now, within x's shortened step: no change.
+  integertime_t wake_part(std::size_t x, std::size_t z) const {
+    const integertime_t t0 = p_->ti_begin()[x];
+    const integertime_t nx = ti_current_ - t0, ox = nx + wake_excess_[x];
+    const integertime_t bz = p_->ti_begin()[z];
+    if (bz < t0) return ox - nx;
+    if (bz > t0) return 0;
+    const integertime_t nz = ti_end_[z] - bz, oz = nz + wake_excess_[z];
+    return std::min(ox, oz) - std::min(nx, nz);
+  }
+  // The pair's correction now, the same seen from x and from z (hence antisymmetric
+  // impulses): the parts of the particles that close a woken step now, once if both
+  // opened at the same time (then wake_part(x, z) = wake_part(z, x) is the pair's).
+  integertime_t wake_correction(std::size_t x, std::size_t z) const {
+    const bool px = wake_pending(x), pz = wake_pending(z);
+    if (px && pz && p_->ti_begin()[x] == p_->ti_begin()[z]) return wake_part(x, z);
+    return (px ? wake_part(x, z) : 0) + (pz ? wake_part(z, x) : 0);
+  }
+
   // x's rates from its active neighbours y, one scheme force sum per distinct weight
   // (few: one per pair of bins), converted to rates and weighted once per class.
   struct ReactionOps {
@@ -960,8 +1015,13 @@ class Engine final : public Simulation {
     Sums zero_sums(ReactionLoop) const { return {}; }
     void interact(ReactionLoop, View& v, std::size_t x, std::size_t y, const PairGeometry& g,
                   Sums& s) const {
-      if (!e->is_active(y)) return;
-      const PairWeight c = e->reaction_weight(x, y);
+      PairWeight c{0, 0};
+      if (e->is_active(y)) {
+        c = e->reaction_weight(x, y);
+        c.closing -= e->wake_correction(x, y);
+      } else if (e->wake_pending(x)) {
+        c.closing = -e->wake_part(x, y);
+      }
       if (c.closing == 0 && c.opening == 0) return;
       int k = 0;
       while (k < s.n && s.weight[k] != c) ++k;
@@ -1028,6 +1088,21 @@ class Engine final : public Simulation {
         J[q] += wc * (rates[q] - base[q]);
         J[impulse_components + q] += wo * (rates[q] - base[q]);
       }
+    }
+  }
+
+  // The part of a woken particle's rates that comes from no pair (add_reaction: the
+  // scheme's finish terms), taken back over the excess as its undo took it (the undo
+  // itself is given back through deferred_, wake_up); at force time, before the kicks.
+  void wake_own_correction(const Cell& c) {
+    typename Scheme::View v = scheme_.view(*p_);
+    for (std::size_t x = c.begin; x < c.end; ++x) {
+      if (!wake_pending(x)) continue;
+      double base[impulse_components];
+      force_rates(v, x, scheme_.zero_sums(ForceLoop{}), base);
+      const double w = 0.5 * double(wake_excess_[x]) * time_base_;
+      double* J = impulse_.data() + impulse_width * x;
+      for (std::size_t q = 0; q < impulse_components; ++q) J[q] -= w * base[q];
     }
   }
 
@@ -1140,6 +1215,7 @@ class Engine final : public Simulation {
         p.time_bin()[i] = static_cast<time_bin_t>(bin);
         p.ti_begin()[i] = ti_current_;
         p.wakeup()[i] = 0;
+        if (!wake_excess_.empty()) wake_excess_[i] = 0;
         ti_end_[i] = ti_current_ + step_of_bin(bin);
         const double dt = 0.5 * double(step_of_bin(bin)) * time_base_;
         kick<Dim>(scheme_, p, i, dt, KickHalf::opening);
@@ -1161,6 +1237,17 @@ class Engine final : public Simulation {
       // Undo the unused part of the first half kick: it was (end_old - begin)/2,
       // it should have been (end_new - begin)/2. The predicted v, A stay.
       const double dt_undo = 0.5 * double(end_old - end_new) * time_base_;
+      if (!wake_excess_.empty()) {
+        // Conservative pairs: the undo is given back at the step's close, where the
+        // pairs' share of it is taken back pair by pair (header comment).
+        double* D = deferred_.data() + impulse_components * i;
+        const bool multimass = p.has(Field::mass_full);
+        const Field rate = multimass ? Field::momentum_rate : Field::acceleration;
+        for (int d = 0; d < Dim; ++d) D[d] += p.at(rate, i, d) * dt_undo;
+        D[3] += p.at(Field::entropy_rate, i) * dt_undo;
+        if (multimass) D[4] += p.at(Field::mass_rate, i) * dt_undo;
+        wake_excess_[i] += end_old - end_new;
+      }
       undo_kick_core<Dim>(p, i, dt_undo);  // kick_drift.hpp (multimass: m v, m A)
       scheme_.kick_extra(p, i, -dt_undo);
       ti_end_[i] = end_new;
@@ -1210,7 +1297,11 @@ class Engine final : public Simulation {
   // ... and the impulses waiting for each particle's next closing kick (state: saved in
   // checkpoints; kick2_cell).
   std::vector<double> deferred_;
-  bool reaction_pass_ = false;  // this pass runs the reaction loop (conservative pairs)
+  // ... and by how much (integer time) the limiter shortened each particle's current
+  // step after its opening kick (state; wake_up, wake_correction).
+  std::vector<integertime_t> wake_excess_;
+  std::vector<char> cell_wake_;  // the cell closes a woken step in this pass
+  bool reaction_pass_ = false;   // this pass runs the reaction loop (conservative pairs)
   std::vector<PaddedCounts> counts_;
   std::vector<GhostScratch> ghost_scratch_ =
       std::vector<GhostScratch>(static_cast<std::size_t>(std::max(1, scheduler_.threads())));

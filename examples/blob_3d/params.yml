@@ -12,9 +12,8 @@ EoS:
 TimeIntegration:
   time_end: 0.5
   dt_max: 1e-2
-  # Every pair on the shorter of its particles' steps (decision 11.18): momentum 1.7e-8
-  # and mass 2.4e-10 instead of 1.9e-5 and 4.5e-7; not round-off here, because the
-  # limiter's wake-ups are not conservative (docs/validation.md, "Conservation").
+  # Every pair on the shorter of its particles' steps (decision 11.18): momentum 1.7e-16
+  # and mass 1.5e-16 instead of 1.9e-5 and 4.5e-7 (docs/validation.md, "Conservation").
   conservative_pairs: true
 Snapshots:
   basename: blob_3d

@@ -216,12 +216,13 @@ TEST(ConservativePairs, SphsMultimassMomentumOnOneBin) {
 }
 
 // A limiter wake-up takes back part of a sleeping particle's opening kick after its
-// partners received their share of its pairs (engine_impl.hpp, CONSERVATIVE PAIRS: not
-// conserved). Measured here (printed), SPHS with fixed and with exchanged masses
-// streaming through bands of bins: round-off without the limiter (checked), the
-// wake-ups' error with it.
+// partners received their share of its pairs; with the option the undo is given back at
+// the shortened step's close and the pairs' share taken back pair by pair
+// (engine_impl.hpp, CONSERVATIVE PAIRS). SPHS with fixed and with exchanged masses
+// streaming through bands of bins: round-off with and without the limiter (a one-sided
+// undo, as without the wake-up correction, leaves 3e-5 here).
 template <class Scheme>
-void measure_wake_ups(const char* what, const Scheme& scheme) {
+void check_wake_ups(const char* what, const Scheme& scheme) {
   ParticleData ic = initial_conditions(scheme.fields());
   for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
   const Drift off = run(scheme, ic, false);
@@ -233,17 +234,19 @@ void measure_wake_ups(const char* what, const Scheme& scheme) {
   std::snprintf(label, sizeof label, "%s, no limiter", what);
   report(label, no_limiter, no_limiter);
   EXPECT_GT(on.wakeups, 0) << "no wake-up: the test measures nothing";
+  EXPECT_LT(on.momentum, 1e-14);
+  EXPECT_LT(on.mass, 1e-14);
   EXPECT_EQ(no_limiter.wakeups, 0);
   EXPECT_LT(no_limiter.momentum, 1e-14);
   EXPECT_LT(no_limiter.mass, 1e-14);
 }
 
-TEST(ConservativePairs, SphsLimiterWakeUpsMeasured) {
+TEST(ConservativePairs, SphsLimiterWakeUpsConserve) {
   SphsParameters params;
   params.mass_dissipation = false;
-  measure_wake_ups("sphs", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
+  check_wake_ups("sphs", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
   params.mass_dissipation = true;
-  measure_wake_ups("sphs multimass", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
+  check_wake_ups("sphs multimass", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
 }
 
 TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {

@@ -67,7 +67,8 @@ sphs_add_validation_run(kelvin_helmholtz_2d ${ex}/kelvin_helmholtz_2d TIMEOUT 18
   CHECKER ${check} kelvin_helmholtz @WORK@/output ${conserved} --max-drift 1e-4)
 sphs_add_validation_run(kelvin_helmholtz_multimass_2d ${ex}/kelvin_helmholtz_multimass_2d
   TIMEOUT 1800 CHECKER ${check} mixing @WORK@/output ${conserved} --max-drift 0.006)
-sphs_add_validation_run(blob_3d ${ex}/blob_3d TIMEOUT 1800 CHECKER ${check} blob @WORK@/output)
+sphs_add_validation_run(blob_3d ${ex}/blob_3d TIMEOUT 1800 CHECKER ${check} blob @WORK@/output
+  ${conserved} --max-drift 1.5e-4)
 
 # Quick low-resolution copies in the default run (label `quick`, not excluded by
 # scripts/test.sh): the same checkers; the thresholds are the full ones unless a
@@ -84,6 +85,12 @@ sphs_add_validation_run(noh_2d_64 ${ex}/noh_2d LABEL quick CHECKER ${check} noh 
 # Balsara-limited floor of decision 11.17); bound 0.088 (15% above it), below
 # classic/cubic-48's 0.1047 at this size. It fails with the unscaled floor
 # (SPH:alpha_min_balsara=false: 0.1308) and with alpha = 1 everywhere (0.232).
+# The blob at 10 across to t = 0.25 = 1.7 t_KH (7 s): the limiter's wake-ups with
+# conservative pairs, end to end. Measured momentum 2.0e-18, mass 0, energy 3.6e-5
+# (without TimeIntegration:conservative_pairs 4.9e-6 and 4.4e-6: the check fails).
+sphs_add_validation_run(blob_3d_10 ${ex}/blob_3d LABEL quick
+  OVERRIDES Scene:particles_per_side=10 TimeIntegration:time_end=0.25
+  CHECKER ${check} blob @WORK@/output ${conserved} --max-drift 1e-4)
 sphs_add_validation_run(gresho_2d_32 ${ex}/gresho_2d LABEL quick
   OVERRIDES Scene:particles_per_side=32 CHECKER ${check} gresho @WORK@/output --max-l1 0.088
   ${conserved} --max-drift 1e-4)
