@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "engine_test_util.hpp"
@@ -249,6 +251,72 @@ TEST(ConservativePairs, SphsLimiterWakeUpsConserve) {
   check_wake_ups("sphs multimass", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
 }
 
+// In-memory checkpoint (the restart file's framing is tested in tests/restart).
+class MemoryWriter final : public StateWriter {
+ public:
+  std::vector<char> bytes;
+  void write_bytes(const void* data, std::size_t n) override {
+    const char* c = static_cast<const char*>(data);
+    bytes.insert(bytes.end(), c, c + n);
+  }
+};
+class MemoryReader final : public StateReader {
+ public:
+  explicit MemoryReader(const std::vector<char>& bytes) : bytes_(bytes) {}
+  void read_bytes(void* data, std::size_t n) override {
+    if (n > remaining()) fail("cut short");
+    std::memcpy(data, bytes_.data() + at_, n);
+    at_ += n;
+  }
+  std::uint64_t remaining() const override { return bytes_.size() - at_; }
+  const std::string& source() const override { return name_; }
+
+ private:
+  const std::vector<char>& bytes_;
+  std::size_t at_ = 0;
+  std::string name_ = "memory";
+};
+
+void expect_same_particles(const ParticleData& a, const ParticleData& b, const char* what) {
+  const std::size_t n = a.size();
+  ASSERT_EQ(n, b.size());
+  for (std::size_t f = 0; f < field_count; ++f) {
+    const Field field = static_cast<Field>(f);
+    if (!a.has(field) || is_transient(field)) continue;
+    for (int k = 0; k < components_of(field); ++k)
+      EXPECT_EQ(0, std::memcmp(a.column(field, k), b.column(field, k), n * sizeof(double)))
+          << name_of(field) << "[" << k << "] differs: " << what;
+  }
+}
+
+// A checkpoint taken while woken particles wait for the close of their shortened steps
+// (their pair corrections pending: engine_impl.hpp wake_excess_) continues bit for bit.
+TEST(ConservativePairs, CheckpointWithPendingWakeUpsContinuesBitwise) {
+  SphsParameters params;
+  params.mass_dissipation = true;
+  const SphsBands scheme(params, EquationOfState::ideal_gas(5.0 / 3.0));
+  ParticleData ic = initial_conditions(scheme.fields());
+  for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
+  const Box box = test::unit_box(2, true);
+  Engine<SphsBands> first(scheme, ic, box, settings(1, true));
+  first.start(true);
+  auto pending = [](const ParticleData& p) {
+    int n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) n += p.wakeup()[i] != 0;
+    return n;
+  };
+  while (!first.finished() && pending(first.particles()) == 0) first.step();
+  ASSERT_GT(pending(first.particles()), 0) << "no wake-up: the test checks nothing";
+  MemoryWriter out;
+  first.save_state(out);
+  while (!first.finished()) first.step();
+  Engine<SphsBands> second(scheme, ic, box, settings(1, true));
+  MemoryReader in(out.bytes);
+  second.restore_state(in);
+  while (!second.finished()) second.step();
+  expect_same_particles(first.particles(), second.particles(), "restarted with pending wake-ups");
+}
+
 TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {
   const Sphs3 scheme(SphsParameters{}, EquationOfState::ideal_gas(5.0 / 3.0));
   const ParticleData ic = initial_conditions(scheme.fields());
@@ -260,16 +328,7 @@ TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {
     for (int s = 0; s < 12 && !sim.finished(); ++s) sim.step();
     out[threads - 1] = sim.particles();
   }
-  const std::size_t n = out[0].size();
-  ASSERT_EQ(n, out[1].size());
-  for (std::size_t f = 0; f < field_count; ++f) {
-    const Field field = static_cast<Field>(f);
-    if (!out[0].has(field) || is_transient(field)) continue;
-    for (int k = 0; k < components_of(field); ++k)
-      EXPECT_EQ(0,
-                std::memcmp(out[0].column(field, k), out[1].column(field, k), n * sizeof(double)))
-          << name_of(field) << "[" << k << "] differs between 1 and 2 threads";
-  }
+  expect_same_particles(out[0], out[1], "1 against 2 threads");
 }
 
 }  // namespace
