@@ -44,21 +44,38 @@ set(ex ${PROJECT_SOURCE_DIR}/examples)
 # drifts (docs/validation.md, "Conservation"); Sedov's energy is the sedov check's.
 set(conserved --and conservation @WORK@/statistics.txt --max-momentum-drift 1e-10
     --max-mass-drift 1e-14)
+# The same for every run of a SWEEP (and, with BASELINE, of its baseline): DIR is @WORK@ or
+# @WORK@/baseline, DRIFT the energy bound.
+function(sweep_conserved out dir drift)
+  set(chain "")
+  foreach(v ${ARGN})
+    list(APPEND chain --and conservation ${dir}/${v}/statistics.txt --max-momentum-drift 1e-10
+         --max-mass-drift 1e-14 --max-drift ${drift})
+  endforeach()
+  set(${out} ${chain} PARENT_SCOPE)
+endfunction()
 sphs_add_validation_run(sod_1d ${ex}/sod_1d CHECKER ${check} sod @WORK@/output --max-l1-density 0.01
   ${conserved} --max-drift 1e-3)
+# Measured energy drifts 4.6e-4, 4.4e-4, 5.7e-5 (momentum <= 1.3e-16, mass 0).
+sweep_conserved(sod_conserved @WORK@ 1e-3 200 400 800)
 sphs_add_validation_run(sod_1d_convergence ${ex}/sod_1d TIMEOUT 1200
   SWEEP Scene:particles_per_side 200 400 800
-  CHECKER ${check} convergence sod L1_density 0.7 @RUNS@)
+  CHECKER ${check} convergence sod L1_density 0.7 @RUNS@ ${sod_conserved})
 sphs_add_validation_run(sod_3d ${ex}/sod_3d TIMEOUT 1200 CHECKER ${check} sod @WORK@/output
   ${conserved} --max-drift 1e-3)
 sphs_add_validation_run(sedov_2d ${ex}/sedov_2d CHECKER ${check} sedov @WORK@/output ${conserved})
 sphs_add_validation_run(sedov_3d ${ex}/sedov_3d CHECKER ${check} sedov @WORK@/output ${conserved})
 # Issue 5: SPHS/HOCT4's L1(v_phi) at t = 1 falls with slope <= -0.5 over 32, 64,
 # 128 and is below classic/cubic-48 (the BASELINE sweep) at every resolution.
+# Conservation of all six runs: measured momentum <= 2.9e-12 (SPHS at 128^2, two bins),
+# mass 0, energy 5.0e-6 to 7.0e-6.
+sweep_conserved(gresho_conserved @WORK@ 2e-5 32 64 128)
+sweep_conserved(gresho_baseline_conserved @WORK@/baseline 2e-5 32 64 128)
 sphs_add_validation_run(gresho_2d_convergence ${ex}/gresho_2d TIMEOUT 5400
   SWEEP Scene:particles_per_side 32 64 128
   BASELINE SPH:scheme=classic SPH:kernel=cubic SPH:neighbours=48
-  CHECKER ${check} convergence gresho L1_vphi 0.5 @RUNS@ --below @BASELINE_RUNS@)
+  CHECKER ${check} convergence gresho L1_vphi 0.5 @RUNS@ --below @BASELINE_RUNS@
+  ${gresho_conserved} ${gresho_baseline_conserved})
 sphs_add_validation_run(noh_2d ${ex}/noh_2d CHECKER ${check} noh @WORK@/output
   ${conserved} --max-drift 0.01)
 sphs_add_validation_run(noh_3d ${ex}/noh_3d CHECKER ${check} noh @WORK@/output

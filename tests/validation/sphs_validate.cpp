@@ -21,7 +21,7 @@
 //   sphs_validate scatter DIR [--max-fraction X]   (particles thrown across a contact)
 //   sphs_validate energy_drift STATISTICS_FILE [--max-drift X] [--max-momentum-drift X]
 //                 [--max-mass-drift X]      (alias: conservation)
-//   CHECK1 ARGS --and CHECK2 ARGS ...   (several checks in one call)
+//   CHECK1 ARGS --and CHECK2 ARGS ...   (several checks in one call, any of the forms)
 //   sphs_validate compare PROBLEM METRIC FACTOR A:DIR_A B:DIR_B
 //       (METRIC of run B must be >= FACTOR x that of run A: B is a documented
 //        bad variant, e.g. issue 7's Sedov blast without the time-step limiter)
@@ -738,29 +738,36 @@ int run_one(const std::vector<std::string>& args) {
   }
   return failed ? 1 : 0;
 }
+
+// convergence or compare (their own argument forms) in args.
+int run_multi(std::vector<std::string> args, const char* program) {
+  std::vector<char*> argv{const_cast<char*>(program)};
+  for (std::string& a : args) argv.push_back(a.data());
+  const int argc = static_cast<int>(argv.size());
+  try {
+    const int rc = args[0] == "convergence" ? check_convergence(argc, argv.data())
+                                            : check_compare(argc, argv.data());
+    return rc == 2 ? usage() : rc;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sphs_validate: error: %s\n", e.what());
+    return 1;
+  }
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) return usage();
-  if (std::string(argv[1]) == "convergence" || std::string(argv[1]) == "compare") {
-    try {
-      const int rc = std::string(argv[1]) == "convergence" ? check_convergence(argc, argv)
-                                                           : check_compare(argc, argv);
-      return rc == 2 ? usage() : rc;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "sphs_validate: error: %s\n", e.what());
-      return 1;
-    }
-  }
   // Checks separated by --and run one after the other; the exit status is the
   // worst of them (every check runs, so a log shows all the numbers).
   int rc = 0;
   std::vector<std::string> args;
   for (int i = 1; i <= argc; ++i) {
     if (i == argc || std::string(argv[i]) == "--and") {
-      if (rc == 2) break;
-      std::printf("=== %s\n", args.empty() ? "" : args[0].c_str());
-      rc = std::max(rc, run_one(args));
+      if (args.empty()) return usage();
+      std::printf("=== %s\n", args[0].c_str());
+      const bool multi = args[0] == "convergence" || args[0] == "compare";
+      rc = std::max(rc, multi ? run_multi(args, argv[0]) : run_one(args));
+      if (rc == 2) return rc;  // usage printed
       args.clear();
     } else {
       args.emplace_back(argv[i]);
