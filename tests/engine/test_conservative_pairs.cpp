@@ -317,18 +317,32 @@ TEST(ConservativePairs, CheckpointWithPendingWakeUpsContinuesBitwise) {
   expect_same_particles(first.particles(), second.particles(), "restarted with pending wake-ups");
 }
 
-TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {
-  const Sphs3 scheme(SphsParameters{}, EquationOfState::ideal_gas(5.0 / 3.0));
-  const ParticleData ic = initial_conditions(scheme.fields());
+// `steps` steps (0: to the end) with 1 and with 2 threads give the same particles.
+template <class Scheme>
+void expect_thread_independent(const Scheme& scheme, const ParticleData& ic, int steps,
+                               const char* what) {
   const Box box = test::unit_box(2, true);
   ParticleData out[2];
   for (int threads : {1, 2}) {
-    Engine<Sphs3> sim(scheme, ic, box, settings(threads, true));
+    Engine<Scheme> sim(scheme, ic, box, settings(threads, true));
     sim.start(true);
-    for (int s = 0; s < 12 && !sim.finished(); ++s) sim.step();
+    for (int s = 0; (steps == 0 || s < steps) && !sim.finished(); ++s) sim.step();
     out[threads - 1] = sim.particles();
   }
-  expect_same_particles(out[0], out[1], "1 against 2 threads");
+  expect_same_particles(out[0], out[1], what);
+}
+
+TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {
+  const Sphs3 scheme(SphsParameters{}, EquationOfState::ideal_gas(5.0 / 3.0));
+  expect_thread_independent(scheme, initial_conditions(scheme.fields()), 12,
+                            "three bins, 1 against 2 threads");
+  // With wake-ups and their pair corrections (multimass).
+  SphsParameters params;
+  params.mass_dissipation = true;
+  const SphsBands bands(params, EquationOfState::ideal_gas(5.0 / 3.0));
+  ParticleData ic = initial_conditions(bands.fields());
+  for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
+  expect_thread_independent(bands, ic, 0, "wake-ups, 1 against 2 threads");
 }
 
 }  // namespace
