@@ -264,6 +264,7 @@ class MemoryReader final : public StateReader {
  public:
   explicit MemoryReader(const std::vector<char>& bytes) : bytes_(bytes) {}
   void read_bytes(void* data, std::size_t n) override {
+    if (n == 0) return;  // (an empty vector: data may be null)
     if (n > remaining()) fail("cut short");
     std::memcpy(data, bytes_.data() + at_, n);
     at_ += n;
