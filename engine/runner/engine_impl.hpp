@@ -630,12 +630,14 @@ class Engine final : public Simulation {
     // Cells closing a woken particle's step: their reaction tasks also run from
     // sleeping neighbours (the wake-up's pair corrections, wake_correction).
     cell_wake_.assign(nt, 0);
+    wake_pass_ = false;
     if (reaction_pass_ && settings_.time.limiter && !all_active_)
       for (std::size_t t = 0; t < nt; ++t) {
         if (!cell_active_[t]) continue;
         const Cell& c = task_cell(static_cast<int>(t));
         for (std::size_t i = c.begin; i < c.end && !cell_wake_[t]; ++i)
-          cell_wake_[t] = wake_pending(i);
+          cell_wake_[t] = closes_woken_step(i);
+        wake_pass_ = wake_pass_ || cell_wake_[t];
       }
     auto source_active = [&](const Task& task) {
       const int source = task.cj >= 0 ? task.cj : task.ci;
@@ -911,7 +913,7 @@ class Engine final : public Simulation {
   }
 
   void kick2_cell(int t) {
-    if (reaction_pass_ && !wake_excess_.empty()) wake_own_correction(task_cell(t));
+    if (wake_pass_) wake_own_correction(task_cell(t));
     if (mode_ == Mode::step || mode_ == Mode::final_step)
       for_active(t, [&](std::size_t i) {
         const double dt = 0.5 * double(ti_end_[i] - p_->ti_begin()[i]) * time_base_;
@@ -971,16 +973,19 @@ class Engine final : public Simulation {
             std::min(step_opened(x), step_opened(y)) - step_opened(x)};
   }
 
-  // Wake-ups (header comment, "A limiter wake-up"). x closes now a step that the
-  // limiter shortened by wake_excess_[x] after its opening kick at t0 = ti_begin[x].
-  bool wake_pending(std::size_t x) const {
-    return !wake_excess_.empty() && wake_excess_[x] > 0 && ti_end_[x] == ti_current_;
+  // Wake-ups (header comment, "A limiter wake-up"; decision 11.18, own derivation). x
+  // closes now a step that the limiter shortened by wake_excess_[x] after its opening
+  // kick at t0 = ti_begin[x] (closes_woken_step: conservative pairs only, as wake_excess_;
+  // wake_pending: in a pass that applies the corrections, wake_pass_).
+  bool closes_woken_step(std::size_t x) const {
+    return wake_excess_[x] > 0 && ti_end_[x] == ti_current_;
   }
+  bool wake_pending(std::size_t x) const { return wake_pass_ && closes_woken_step(x); }
   // 2 x (the opening weight that the pair x-z got at t0) - 2 x (what it should have got
   // with the shortened steps): min(o_x, o_z) - min(n_x, n_z), o the opening step at t0 as
-  // kicked, n as it became. z sleeping through t0 (began before): the pair was on x's
-  // time line, o_z = n_z = infinity. z began after t0: its step at t0 (if any) ended by
-  // now, within x's shortened step: no change.
+  // kicked, n as it became (the pair weights W of the header comment). z sleeping through
+  // t0 (began before): the pair was on x's time line, o_z = n_z = infinity. z began after
+  // t0: its step at t0 (if any) ended by now, within x's shortened step: no change.
   integertime_t wake_part(std::size_t x, std::size_t z) const {
     const integertime_t t0 = p_->ti_begin()[x];
     const integertime_t nx = ti_current_ - t0, ox = nx + wake_excess_[x];
@@ -1051,7 +1056,6 @@ class Engine final : public Simulation {
     ParticleData& p = *p_;
     // mass_rate, mass_full and momentum_rate come together (SPHS mass dissipation).
     const bool multimass = p.has(Field::mass_full);
-    const Field dv = multimass ? Field::momentum_rate : Field::acceleration;
     double saved[9];
     for (int d = 0; d < 3; ++d) saved[d] = p.at(Field::acceleration, x, d);
     saved[3] = p.at(Field::entropy_rate, x);
@@ -1061,9 +1065,7 @@ class Engine final : public Simulation {
     scheme_.reset(ForceLoop{}, p, x);
     scheme_.add(ForceLoop{}, v, x, sums);
     scheme_.finish(ForceLoop{}, p, x);
-    for (int d = 0; d < 3; ++d) out[d] = p.at(dv, x, d);
-    out[3] = p.at(Field::entropy_rate, x);
-    out[4] = multimass ? p.at(Field::mass_rate, x) : 0.0;
+    impulse_rates(p, x, out);
     for (int d = 0; d < 3; ++d) p.at(Field::acceleration, x, d) = saved[d];
     p.at(Field::entropy_rate, x) = saved[3];
     if (multimass) p.at(Field::mass_rate, x) = saved[4];
@@ -1240,12 +1242,10 @@ class Engine final : public Simulation {
       if (!wake_excess_.empty()) {
         // Conservative pairs: the undo is given back at the step's close, where the
         // pairs' share of it is taken back pair by pair (header comment).
+        double rates[impulse_components];
+        impulse_rates(p, i, rates);
         double* D = deferred_.data() + impulse_components * i;
-        const bool multimass = p.has(Field::mass_full);
-        const Field rate = multimass ? Field::momentum_rate : Field::acceleration;
-        for (int d = 0; d < Dim; ++d) D[d] += p.at(rate, i, d) * dt_undo;
-        D[3] += p.at(Field::entropy_rate, i) * dt_undo;
-        if (multimass) D[4] += p.at(Field::mass_rate, i) * dt_undo;
+        for (std::size_t q = 0; q < impulse_components; ++q) D[q] += rates[q] * dt_undo;
         wake_excess_[i] += end_old - end_new;
       }
       undo_kick_core<Dim>(p, i, dt_undo);  // kick_drift.hpp (multimass: m v, m A)
@@ -1301,6 +1301,7 @@ class Engine final : public Simulation {
   // step after its opening kick (state; wake_up, wake_correction).
   std::vector<integertime_t> wake_excess_;
   std::vector<char> cell_wake_;  // the cell closes a woken step in this pass
+  bool wake_pass_ = false;       // some cell does (the corrections run: wake_pending)
   bool reaction_pass_ = false;   // this pass runs the reaction loop (conservative pairs)
   std::vector<PaddedCounts> counts_;
   std::vector<GhostScratch> ghost_scratch_ =

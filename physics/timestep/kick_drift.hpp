@@ -153,6 +153,18 @@ inline void kick_core(ParticleData& p, std::size_t i, double dt, KickHalf half) 
 // (as Field::momentum_rate; header comment), applied as (m v)' = m v + dp, and
 // (m A)' = m A + m dA + dm A with the kick's entropy floor.
 inline constexpr std::size_t impulse_components = 5;  // dv[3] (multimass dp[3]), dA, dm
+
+// i's force rates in the impulse's form (dv/dt, multimass dp/dt = Field::momentum_rate;
+// dA/dt; dm/dt): what a kick of i over dt applies, as an impulse per unit time.
+inline void impulse_rates(const ParticleData& p, std::size_t i,
+                          double (&rates)[impulse_components]) {
+  const bool multimass = p.has(Field::mass_full);
+  const Field dv = multimass ? Field::momentum_rate : Field::acceleration;
+  for (int d = 0; d < 3; ++d) rates[d] = p.at(dv, i, d);
+  rates[3] = p.at(Field::entropy_rate, i);
+  rates[4] = multimass ? p.at(Field::mass_rate, i) : 0.0;
+}
+
 template <int Dim>
 inline void apply_impulse(ParticleData& p, std::size_t i,
                           const double (&impulse)[impulse_components]) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bitwise_equal.hpp"
 #include "engine_test_util.hpp"
 #include "hydro/classic/classic_scheme.hpp"
 #include "hydro/sphs/sphs_scheme.hpp"
@@ -83,6 +84,14 @@ ParticleData initial_conditions(const FieldSet& fields) {
   ParticleData ic = test::make_particles(2, 900, Layout::random, fields, true, 7u, 20);
   for (std::size_t i = 0; i < ic.size(); ++i)
     for (int d = 0; d < 2; ++d) ic.at(Field::velocity, i, d) *= 3.0;
+  return ic;
+}
+
+// The same, streaming along x at 3 on top: the BandBins bands sweep through the gas, so
+// the limiter wakes particles.
+ParticleData streaming_initial_conditions(const FieldSet& fields) {
+  ParticleData ic = initial_conditions(fields);
+  for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
   return ic;
 }
 
@@ -225,8 +234,7 @@ TEST(ConservativePairs, SphsMultimassMomentumOnOneBin) {
 // undo, as without the wake-up correction, leaves 3e-5 here).
 template <class Scheme>
 void check_wake_ups(const char* what, const Scheme& scheme) {
-  ParticleData ic = initial_conditions(scheme.fields());
-  for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
+  const ParticleData ic = streaming_initial_conditions(scheme.fields());
   const Drift off = run(scheme, ic, false);
   const Drift on = run(scheme, ic, true);
   const Drift no_limiter = run(scheme, ic, true, 1, false);
@@ -278,26 +286,13 @@ class MemoryReader final : public StateReader {
   std::string name_ = "memory";
 };
 
-void expect_same_particles(const ParticleData& a, const ParticleData& b, const char* what) {
-  const std::size_t n = a.size();
-  ASSERT_EQ(n, b.size());
-  for (std::size_t f = 0; f < field_count; ++f) {
-    const Field field = static_cast<Field>(f);
-    if (!a.has(field) || is_transient(field)) continue;
-    for (int k = 0; k < components_of(field); ++k)
-      EXPECT_EQ(0, std::memcmp(a.column(field, k), b.column(field, k), n * sizeof(double)))
-          << name_of(field) << "[" << k << "] differs: " << what;
-  }
-}
-
 // A checkpoint taken while woken particles wait for the close of their shortened steps
 // (their pair corrections pending: engine_impl.hpp wake_excess_) continues bit for bit.
 TEST(ConservativePairs, CheckpointWithPendingWakeUpsContinuesBitwise) {
   SphsParameters params;
   params.mass_dissipation = true;
   const SphsBands scheme(params, EquationOfState::ideal_gas(5.0 / 3.0));
-  ParticleData ic = initial_conditions(scheme.fields());
-  for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
+  const ParticleData ic = streaming_initial_conditions(scheme.fields());
   const Box box = test::unit_box(2, true);
   Engine<SphsBands> first(scheme, ic, box, settings(1, true));
   first.start(true);
@@ -315,7 +310,8 @@ TEST(ConservativePairs, CheckpointWithPendingWakeUpsContinuesBitwise) {
   MemoryReader in(out.bytes);
   second.restore_state(in);
   while (!second.finished()) second.step();
-  expect_same_particles(first.particles(), second.particles(), "restarted with pending wake-ups");
+  test::expect_bitwise_equal(first.particles(), second.particles(),
+                             "restarted with pending wake-ups");
 }
 
 // `steps` steps (0: to the end) with 1 and with 2 threads give the same particles.
@@ -330,7 +326,7 @@ void expect_thread_independent(const Scheme& scheme, const ParticleData& ic, int
     for (int s = 0; (steps == 0 || s < steps) && !sim.finished(); ++s) sim.step();
     out[threads - 1] = sim.particles();
   }
-  expect_same_particles(out[0], out[1], what);
+  test::expect_bitwise_equal(out[0], out[1], what);
 }
 
 TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {
@@ -341,9 +337,8 @@ TEST(ConservativePairs, OneVersusTwoThreadsBitwise) {
   SphsParameters params;
   params.mass_dissipation = true;
   const SphsBands bands(params, EquationOfState::ideal_gas(5.0 / 3.0));
-  ParticleData ic = initial_conditions(bands.fields());
-  for (std::size_t i = 0; i < ic.size(); ++i) ic.at(Field::velocity, i, 0) += 3.0;
-  expect_thread_independent(bands, ic, 0, "wake-ups, 1 against 2 threads");
+  expect_thread_independent(bands, streaming_initial_conditions(bands.fields()), 0,
+                            "wake-ups, 1 against 2 threads");
 }
 
 }  // namespace

@@ -4,8 +4,7 @@
 // criterion says.
 #include <gtest/gtest.h>
 
-#include <cstring>
-
+#include "bitwise_equal.hpp"
 #include "engine_test_util.hpp"
 #include "runner/engine_impl.hpp"
 #include "task_graph.hpp"
@@ -46,21 +45,6 @@ ParticleData run_steps(const SchemeChoice& c, int threads, int steps, const Part
   return sim->particles();
 }
 
-void expect_bitwise_equal(const ParticleData& a, const ParticleData& b) {
-  ASSERT_EQ(a.size(), b.size());
-  const std::size_t n = a.size();
-  EXPECT_EQ(0, std::memcmp(a.id(), b.id(), n * sizeof(std::int64_t)));
-  EXPECT_EQ(0, std::memcmp(a.time_bin(), b.time_bin(), n));
-  EXPECT_EQ(0, std::memcmp(a.ti_begin(), b.ti_begin(), n * sizeof(integertime_t)));
-  for (std::size_t f = 0; f < field_count; ++f) {
-    const Field field = static_cast<Field>(f);
-    if (!a.has(field) || is_transient(field)) continue;  // scratch, not state
-    for (int k = 0; k < components_of(field); ++k)
-      EXPECT_EQ(0, std::memcmp(a.column(field, k), b.column(field, k), n * sizeof(double)))
-          << name_of(field) << "[" << k << "] differs between 1 and 2 threads";
-  }
-}
-
 TEST(EngineDeterminism, TwentyStepsOneVersusTwoThreads) {
   for (const char* scheme : {"classic", "sphs"}) {
     const SchemeChoice c = choice_of(3, scheme, "cubic");
@@ -72,7 +56,7 @@ TEST(EngineDeterminism, TwentyStepsOneVersusTwoThreads) {
       for (int d = 0; d < 3; ++d) ic.at(Field::velocity, i, d) *= 10.0;
     const ParticleData one = run_steps(c, 1, 20, ic, box);
     const ParticleData two = run_steps(c, 2, 20, ic, box);
-    expect_bitwise_equal(one, two);
+    test::expect_bitwise_equal(one, two, "1 against 2 threads");
   }
 }
 

@@ -42,15 +42,15 @@ set(ex ${PROJECT_SOURCE_DIR}/examples)
 # stated tolerance", from statistics.txt (sphs_validate conservation: momentum against
 # sqrt(2 M max E_kin), mass to round-off). The energy bounds are about 2x the measured
 # drifts (docs/validation.md, "Conservation"); Sedov's energy is the sedov check's.
-set(conserved --and conservation @WORK@/statistics.txt --max-momentum-drift 1e-10
-    --max-mass-drift 1e-14)
+set(conservation_bounds --max-momentum-drift 1e-10 --max-mass-drift 1e-14)
+set(conserved --and conservation @WORK@/statistics.txt ${conservation_bounds})
 # The same for every run of a SWEEP (and, with BASELINE, of its baseline): DIR is @WORK@ or
 # @WORK@/baseline, DRIFT the energy bound.
 function(sweep_conserved out dir drift)
   set(chain "")
   foreach(v ${ARGN})
-    list(APPEND chain --and conservation ${dir}/${v}/statistics.txt --max-momentum-drift 1e-10
-         --max-mass-drift 1e-14 --max-drift ${drift})
+    list(APPEND chain --and conservation ${dir}/${v}/statistics.txt ${conservation_bounds}
+         --max-drift ${drift})
   endforeach()
   set(${out} ${chain} PARENT_SCOPE)
 endfunction()

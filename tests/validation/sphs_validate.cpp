@@ -547,7 +547,7 @@ void check_scatter(const Options& o) {
 // momentum scale of the flow (issue 5's "momentum to 1e-10 relative"; a blast or a
 // vortex has p = 0). Mass (--max-mass-drift): max_t |M(t) - M(0)| / M(0).
 // `energy_drift` and `conservation` are the same check.
-void check_energy_drift(const Options& o) {
+void check_conservation(const Options& o) {
   std::FILE* f = std::fopen(o.target.c_str(), "r");
   if (!f) throw std::runtime_error(o.target + ": cannot open the statistics file");
   char line[4096];
@@ -799,7 +799,7 @@ void run_check(const Options& o) {
   else if (o.problem == "scatter")
     check_scatter(o);
   else if (o.problem == "energy_drift" || o.problem == "conservation")
-    check_energy_drift(o);
+    check_conservation(o);
   else
     throw std::runtime_error("unknown problem " + o.problem);
 }
