@@ -135,6 +135,14 @@ class Scheduler {
   template <class Body>
   RunStatistics run(TaskGraph& graph, Body&& body, TaskProfile* profile = nullptr);
 
+  // Runs f() on the calling thread inside this scheduler's arena, so that TBB
+  // parallelism inside f (the space's rebuild, say) uses exactly this
+  // scheduler's threads, not the machine's.
+  template <class F>
+  void execute(F&& f) {
+    arena_->execute(std::forward<F>(f));
+  }
+
  private:
   // One per arena slot, on its own cache lines: written only by the thread in that slot.
   struct alignas(64) ThreadState {

@@ -6,8 +6,8 @@
 // (list scheduling of the measured task costs, tasks/replay.hpp).
 //
 //   bench_engine [--side N] [--steps S] [--threads-max T] [--only classic|sphs]
-//                [--block B] [--split S] [--top T]
-//                (SpaceSettings::block_size, cell_split_size, max_top_cells)
+//                [--block B] [--split S] [--top T] [--top-fill F]
+//                (SpaceSettings::block_size, cell_split_size, max_top_cells, top_fill)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -50,6 +50,7 @@ struct Result {
 };
 
 int g_block = 0, g_split = 0, g_top = 0;
+double g_top_fill = -1.0;
 
 Result run(const SchemeChoice& c, double neighbours, int side, int steps, int threads,
            bool replay) {
@@ -71,6 +72,7 @@ Result run(const SchemeChoice& c, double neighbours, int side, int steps, int th
   if (g_block > 0) es.space.block_size = g_block;
   if (g_split > 0) es.space.cell_split_size = g_split;
   if (g_top > 0) es.space.max_top_cells = g_top;
+  if (g_top_fill >= 0.0) es.space.top_fill = g_top_fill;
   auto sim = make_simulation(c, std::move(p), box, es);
   sim->start(true);
   sim->reset_run_statistics();
@@ -126,6 +128,8 @@ int main(int argc, char** argv) {
       g_split = std::atoi(argv[a + 1]);
     else if (!std::strcmp(argv[a], "--top"))
       g_top = std::atoi(argv[a + 1]);
+    else if (!std::strcmp(argv[a], "--top-fill"))
+      g_top_fill = std::atof(argv[a + 1]);
   }
   struct Config {
     const char* scheme;

@@ -12,7 +12,7 @@
 //   gradient(c <- cj) -> extra_ghost(cj)           (anti-dependency)
 //   X(c), X(cj) -> force(c <- cj)_k chained -> end_force(c)   X = extra_ghost or ghost
 //   force(c <- cj) -> kick2(cj)                    (anti-dependency: kick2 rewrites v_j, A_j)
-//   every ghost -> implicit hub -> every kick2     (see "validity" below)
+//   every ghost -> implicit hub -> every kick2 [and extra_ghost]   (see "validity" below)
 //   end_force(c) -> kick2(c) -> timestep(c) -> [limiter] -> kick1(c)
 //   limiter: timestep(cj) -> limiter(c) -> kick1(c), kick1(cj)
 // Tasks writing one cell are chained, so every sum of particle i accumulates in
@@ -32,7 +32,13 @@
 // ghost checks every new H. On a violation the task sets `invalid_`; since all
 // ghosts (hence all drifts) precede every kick2 through the implicit hub, no
 // kick has happened yet: the engine rebuilds and re-runs the step (the drifts
-// are then no-ops). Loop tasks return at once once the flag is set.
+// are then no-ops). Loop tasks return at once once the flag is set. The hub
+// also precedes every extra_ghost: the gradient finish raises SPHS's alpha
+// (alpha = max(alpha, alpha_loc), physics.md 6.3), persistent state that an
+// aborted pass must not touch, since only H is restored; otherwise whether it
+// ran before the abort depends on the threads' timing, and the re-run on the
+// rebuilt lists (another summation order) would raise alpha a second time
+// (found by ConservativePairs.OneVersusTwoThreadsBitwise).
 //
 // TIME LINE (physics.md 7.1, 7.3, 7.4). ti_end_[i] is the end of i's current
 // step, ParticleData::ti_begin its start; i is active when ti_end_[i] equals
@@ -439,7 +445,9 @@ class Engine final : public Simulation {
   void rebuild(int boost = 0) {
     SpaceSettings ss = settings_.space;
     for (int k = 0; k < boost; ++k) ss.h_margin = 4.0 * ss.h_margin + 0.5;
-    const std::vector<std::size_t> order = space_.rebuild(parts_, box_, ss);
+    std::vector<std::size_t> order;
+    // On this run's threads (the lists' walk is parallel, Space::rebuild).
+    scheduler_.execute([&] { order = space_.rebuild(parts_, box_, ss); });
     permute_rows(ti_end_, 1, order);
     if (!deferred_.empty()) permute_rows(deferred_, impulse_components, order);
     if (!wake_excess_.empty()) permute_rows(wake_excess_, 1, order);
@@ -567,6 +575,7 @@ class Engine final : public Simulation {
       const CellTasks& me = ids_[t];
       graph_.add_dependency(me.ghost, hub_);
       graph_.add_dependency(hub_, me.kick2);
+      if (grad) graph_.add_dependency(hub_, me.extra_ghost);  // validity (header)
       if (cons) {
         graph_.add_dependency(me.end_force, me.timestep);
         graph_.add_dependency(me.kick2, me.kick1);

@@ -1,5 +1,7 @@
 #include "space/space.hpp"
 
+#include <oneapi/tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -51,12 +53,24 @@ std::vector<std::size_t> Space::rebuild(ParticleData& particles, const Box& box,
   const double reach = std::max(h_max_ * (1.0 + settings.h_margin + 2.0 * settings.drift_fraction),
                                 std::numeric_limits<double>::min());
 
-  // Top-level grid: cells at least as wide as the widest reach, at least one
-  // per dimension, at most max_top_cells.
+  // Top-level grid: cells at least as wide as the widest reach (a top cell
+  // meets only its adjacent cells), at least one per dimension, at most
+  // max_top_cells, and no finer than cells holding top_fill * cell_split_size
+  // particles on average. The last bound matters for small supports
+  // (cubic-48: a reach-wide cell holds ~26 particles): a finer grid only
+  // multiplies the task cells, and with them the tasks to build and activate
+  // each step and the per-interaction adds of every particle's sums (measured:
+  // bench/engine/bench_rebuild.cpp); dense regions are split by the tree.
   top_dims_ = {1, 1, 1};
   std::array<double, 3> top_width{box.size};
+  double volume = 1.0;
+  for (int d = 0; d < D; ++d) volume *= box.size[d];
+  const double fill = settings.top_fill * settings.cell_split_size;
+  const double populated_width =
+      std::pow(volume * fill / std::max<double>(double(n), 1.0), 1.0 / D);
   for (int d = 0; d < D; ++d) {
-    const double fit = std::floor(box.size[d] / reach);
+    double fit = std::floor(box.size[d] / reach);
+    if (fill > 0.0) fit = std::min(fit, std::ceil(box.size[d] / populated_width));
     top_dims_[d] = static_cast<int>(std::clamp(fit, 1.0, double(settings.max_top_cells)));
     top_width[d] = box.size[d] / top_dims_[d];
   }
@@ -169,12 +183,16 @@ std::vector<std::size_t> Space::rebuild(ParticleData& particles, const Box& box,
 
   // Interaction lists: for every top cell and every image of every top cell
   // within reach, walk both trees down to the task cells, then to the blocks.
-  std::vector<std::vector<Interaction>> lists(task_cells_.size());
-  block_pairs_.clear();
+  // Parallel over top cells, then over task cells: a walk from top cell ti
+  // only appends to the lists of ti's own task cells, and each task cell's
+  // list and block pairs are ordered on their own, so the lists are the same
+  // for any number of threads.
+  const std::size_t nt = task_cells_.size();
+  std::vector<std::vector<Interaction>> lists(nt);
   std::array<int, 3> span{0, 0, 0};
   for (int d = 0; d < D; ++d) span[d] = static_cast<int>(std::ceil(reach / top_width[d] - 1e-12));
-  for (int ti = 0; ti < top_count_; ++ti) {
-    if (cells_[static_cast<std::size_t>(ti)].count() == 0) continue;
+  tbb::parallel_for(0, top_count_, [&](int ti) {
+    if (cells_[static_cast<std::size_t>(ti)].count() == 0) return;
     std::array<int, 3> ci{0, 0, 0};
     int rest = ti;
     for (int d = 0; d < D; ++d) {
@@ -204,13 +222,12 @@ std::vector<std::size_t> Space::rebuild(ParticleData& particles, const Box& box,
           if (!ok || cells_[static_cast<std::size_t>(tj)].count() == 0) continue;
           walk_task_cells(ti, tj, shift, lists);
         }
-  }
+  });
 
-  // Order: self first, then (cj, shift); then the block pairs of each entry.
-  interactions_.clear();
-  interaction_offsets_.assign(1, 0);
-  std::vector<BlockPair> pairs_scratch;
-  for (std::size_t t = 0; t < task_cells_.size(); ++t) {
+  // Order: self first, then (cj, shift); then the block pairs of each entry
+  // (offsets relative to the task cell's own pairs until concatenated).
+  std::vector<std::vector<BlockPair>> pairs(nt);
+  tbb::parallel_for(std::size_t{0}, nt, [&](std::size_t t) {
     auto& list = lists[t];
     const int self = task_cells_[t];
     auto rank = [&](const Interaction& in) {
@@ -219,17 +236,38 @@ std::vector<std::size_t> Space::rebuild(ParticleData& particles, const Box& box,
     };
     std::stable_sort(list.begin(), list.end(),
                      [&](const Interaction& a, const Interaction& b) { return rank(a) < rank(b); });
+    std::size_t kept = 0;
     for (Interaction& in : list) {
-      const std::size_t first = block_pairs_.size();
-      walk_blocks(task_cells_[t], in.cj, in.shift);
+      const std::size_t first = pairs[t].size();
+      walk_blocks(self, in.cj, in.shift, pairs[t]);
       in.pairs_begin = static_cast<std::uint32_t>(first);
-      in.pairs_end = static_cast<std::uint32_t>(block_pairs_.size());
-      if (in.pairs_end > in.pairs_begin) interactions_.push_back(in);
+      in.pairs_end = static_cast<std::uint32_t>(pairs[t].size());
+      if (in.pairs_end > in.pairs_begin) list[kept++] = in;
+    }
+    list.resize(kept);
+  });
+  std::size_t total_pairs = 0, total_interactions = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    total_pairs += pairs[t].size();
+    total_interactions += lists[t].size();
+  }
+  if (total_pairs > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("Space: too many block pairs");
+  block_pairs_.clear();
+  block_pairs_.reserve(total_pairs);
+  interactions_.clear();
+  interactions_.reserve(total_interactions);
+  interaction_offsets_.assign(1, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto offset = static_cast<std::uint32_t>(block_pairs_.size());
+    block_pairs_.insert(block_pairs_.end(), pairs[t].begin(), pairs[t].end());
+    for (Interaction in : lists[t]) {
+      in.pairs_begin += offset;
+      in.pairs_end += offset;
+      interactions_.push_back(in);
     }
     interaction_offsets_.push_back(static_cast<std::uint32_t>(interactions_.size()));
   }
-  if (block_pairs_.size() > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("Space: too many block pairs");
   return order;
 }
 
@@ -313,19 +351,20 @@ void Space::walk_task_cells(int a, int b, const std::array<double, 3>& shift,
   lists[static_cast<std::size_t>(A.task_cell_id)].push_back(in);
 }
 
-void Space::walk_blocks(int a, int b, const std::array<double, 3>& shift) {
+void Space::walk_blocks(int a, int b, const std::array<double, 3>& shift,
+                        std::vector<BlockPair>& out) const {
   const Cell& A = cells_[static_cast<std::size_t>(a)];
   const Cell& B = cells_[static_cast<std::size_t>(b)];
   if (!cells_interact(A, B, shift)) return;
   if (!A.is_block()) {
-    for (int ch = 0; ch < A.child_count; ++ch) walk_blocks(A.children[ch], b, shift);
+    for (int ch = 0; ch < A.child_count; ++ch) walk_blocks(A.children[ch], b, shift, out);
     return;
   }
   if (!B.is_block()) {
-    for (int ch = 0; ch < B.child_count; ++ch) walk_blocks(a, B.children[ch], shift);
+    for (int ch = 0; ch < B.child_count; ++ch) walk_blocks(a, B.children[ch], shift, out);
     return;
   }
-  block_pairs_.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)});
+  out.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)});
 }
 
 std::span<const Interaction> Space::interactions(int t) const {

@@ -43,6 +43,8 @@ struct SpaceSettings {
   double drift_fraction = 0.1;  // particles may move this fraction of their block's H_max
   int max_top_cells = 64;       // per dimension
   int max_depth = 40;           // below the top cells (many coincident particles)
+  double top_fill = 1.0;        // top cells hold >= top_fill * cell_split_size on average
+                                // (0: as many top cells as the widest reach allows)
 };
 
 // A block pair handed to gather_range: the particles of block a gather from
@@ -63,9 +65,10 @@ struct Interaction {
 class Space {
  public:
   // Wraps positions into a periodic box, builds the grid and tree, permutes the
-  // particles (stably) and builds the interaction lists. Returns the
-  // permutation applied (new index k holds old index order[k]) so that callers
-  // reorder their own per-particle arrays.
+  // particles (stably) and builds the interaction lists (in parallel on the
+  // threads of the calling TBB arena; the lists do not depend on their number).
+  // Returns the permutation applied (new index k holds old index order[k]) so
+  // that callers reorder their own per-particle arrays.
   std::vector<std::size_t> rebuild(ParticleData& particles, const Box& box,
                                    const SpaceSettings& settings);
 
@@ -130,7 +133,8 @@ class Space {
   bool cells_interact(const Cell& a, const Cell& b, const std::array<double, 3>& shift) const;
   void walk_task_cells(int a, int b, const std::array<double, 3>& shift,
                        std::vector<std::vector<Interaction>>& lists);
-  void walk_blocks(int a, int b, const std::array<double, 3>& shift);
+  void walk_blocks(int a, int b, const std::array<double, 3>& shift,
+                   std::vector<BlockPair>& out) const;
 
   Box box_{};
   SpaceSettings settings_{};

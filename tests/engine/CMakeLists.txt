@@ -7,7 +7,7 @@ foreach(_d 1 2 3)
 endforeach()
 
 add_executable(test_engine_space test_space.cpp)
-target_link_libraries(test_engine_space PRIVATE sphs_space GTest::gtest_main)
+target_link_libraries(test_engine_space PRIVATE sphs_space TBB::tbb GTest::gtest_main)
 gtest_discover_tests(test_engine_space DISCOVERY_TIMEOUT 60)
 
 add_executable(test_engine_timeline test_timeline.cpp)

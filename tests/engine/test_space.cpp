@@ -1,7 +1,9 @@
 // Space: cells own contiguous ranges, task cells respect cell_split_size, the
 // interaction lists hold every pair within reach (all periodic images, each
-// (cj, shift) once, symmetric), and the rebuild criterion is exact.
+// (cj, shift) once, symmetric) and do not depend on the number of threads, the
+// top grid stays populated for small supports, and the rebuild criterion is exact.
 #include <gtest/gtest.h>
+#include <oneapi/tbb/task_arena.h>
 
 #include <cmath>
 #include <map>
@@ -195,6 +197,65 @@ TEST(SpaceRebuild, CriterionIsExact) {
   const double step = 0.8 * b.drift_margin;  // per axis < margin, |dx| = 0.8 sqrt(3) > margin
   for (int d = 0; d < 3; ++d) p.at(Field::position, 5, d) += step;
   EXPECT_TRUE(space.needs_rebuild(p));
+}
+
+// Small supports on a uniform lattice: reach-wide top cells would hold a few
+// particles each (and with them the task cells and their tasks); the top grid
+// stays no finer than cells of cell_split_size particles on average.
+TEST(SpaceRebuild, SmallSupportsStillGivePopulatedTaskCells) {
+  const int side = 16;
+  ParticleData p(static_cast<std::size_t>(side * side * side));
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t ix[3] = {i % side, i / side % side, i / (side * side)};
+    for (int d = 0; d < 3; ++d) p.at(Field::position, i, d) = (double(ix[d]) + 0.5) / side;
+    p.at(Field::smoothing_length, i) = 2.0 / side;  // ~34 neighbours
+    p.at(Field::mass, i) = 1.0;
+    p.id()[i] = static_cast<std::int64_t>(i + 1);
+  }
+  SpaceSettings s;  // cell_split_size 400
+  Space space;
+  const Box box = box_of(3, true);
+  space.rebuild(p, box, s);
+  check_structure(space, p.size(), s.cell_split_size);
+  // Reach-wide cells would be 6 per side (~19 particles each).
+  const double mean = double(p.size()) / double(space.task_cells().size());
+  EXPECT_GE(mean, s.cell_split_size / 8.0) << space.task_cells().size() << " task cells";
+  EXPECT_LE(space.top_dims()[0], 3);
+  check_complete(space, p, box);
+}
+
+// The lists' walk runs on the arena's threads; the lists (and so every sum's
+// order) must not depend on how many there are.
+TEST(SpaceRebuild, ListsDoNotDependOnThreads) {
+  ParticleData p = clustered(3, 3000, 13u, 0.08, 0.004);
+  SpaceSettings s;
+  s.cell_split_size = 40;
+  s.block_size = 6;
+  const Box box = box_of(3, true);
+  Space one, two;
+  ParticleData p1 = p, p2 = p;
+  tbb::task_arena(1).execute([&] { one.rebuild(p1, box, s); });
+  tbb::task_arena(2).execute([&] { two.rebuild(p2, box, s); });
+  ASSERT_GT(one.task_cells().size(), 8u);
+  ASSERT_EQ(one.task_cells(), two.task_cells());
+  ASSERT_EQ(one.interaction_count(), two.interaction_count());
+  ASSERT_EQ(one.block_pair_count(), two.block_pair_count());
+  for (std::size_t t = 0; t < one.task_cells().size(); ++t) {
+    const auto a = one.interactions(static_cast<int>(t));
+    const auto b = two.interactions(static_cast<int>(t));
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].cj, b[k].cj);
+      EXPECT_EQ(a[k].shift, b[k].shift);
+      const auto pa = one.block_pairs(a[k]);
+      const auto pb = two.block_pairs(b[k]);
+      ASSERT_EQ(pa.size(), pb.size());
+      for (std::size_t q = 0; q < pa.size(); ++q) {
+        EXPECT_EQ(pa[q].a, pb[q].a);
+        EXPECT_EQ(pa[q].b, pb[q].b);
+      }
+    }
+  }
 }
 
 TEST(SpaceRebuild, SortIsStableAndComplete) {
