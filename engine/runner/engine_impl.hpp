@@ -231,12 +231,16 @@ class Engine final : public Simulation {
     // Active particles and their bins, before kick1 changes them.
     report.bin_min = 127;
     report.bin_max = -1;
-    for (std::size_t i = 0; i < parts_.size(); ++i)
-      if (ti_end_[i] == ti_current_) {
-        ++report.active;
-        report.bin_min = std::min<int>(report.bin_min, parts_.time_bin()[i]);
-        report.bin_max = std::max<int>(report.bin_max, parts_.time_bin()[i]);
-      }
+    for (int cell : space_.task_cells()) {
+      const Cell& c = space_.cell(cell);
+      if (c.ti_end_min != ti_current_) continue;
+      for (std::size_t i = c.begin; i < c.end; ++i)
+        if (ti_end_[i] == ti_current_) {
+          ++report.active;
+          report.bin_min = std::min<int>(report.bin_min, parts_.time_bin()[i]);
+          report.bin_max = std::max<int>(report.bin_max, parts_.time_bin()[i]);
+        }
+    }
     profile_step_ = steps_ + 1;
     run_pass(mode);
     ++steps_;
@@ -635,7 +639,15 @@ class Engine final : public Simulation {
     const bool new_steps = mode == Mode::step || mode == Mode::init;
     // Conservative pairs in the passes that kick (not in snapshot or density passes).
     reaction_pass_ = settings_.time.conservative_pairs && (kicks2 || new_steps);
-    if (reaction_pass_) impulse_.assign(impulse_width * p_->size(), 0.0);
+    // The reaction tasks and kick2 touch the impulses of near cells only (a
+    // reaction task runs from an active source, or in an active cell).
+    if (reaction_pass_) {
+      impulse_.resize(impulse_width * p_->size());
+      for_cells(cell_near_, [&](const Cell& c) {
+        std::fill(impulse_.begin() + std::ptrdiff_t(impulse_width * c.begin),
+                  impulse_.begin() + std::ptrdiff_t(impulse_width * c.end), 0.0);
+      });
+    }
     // Cells closing a woken particle's step: their reaction tasks also run from
     // sleeping neighbours (the wake-up's pair corrections, wake_correction).
     cell_wake_.assign(nt, 0);
@@ -696,17 +708,25 @@ class Engine final : public Simulation {
 
   // Activate, run; on a validity violation restore H (the only state an
   // aborted pass leaves behind, and timing-dependent), rebuild and run again.
+  // Only the ghosts of active cells change H: their ranges are saved, so that a
+  // step with few active particles costs no O(N) copy.
   void run_pass(Mode mode) {
     int boost = 0;
     for (int attempt = 0;; ++attempt) {
       const bool saved_all = all_active_;
-      const double* H = parts_.column(Field::smoothing_length);
-      h_saved_.assign(H, H + parts_.size());
       prepare_run(mode);
+      double* H = parts_.column(Field::smoothing_length);
+      h_saved_.resize(parts_.size());
+      for_cells(cell_active_, [&](const Cell& c) {
+        std::copy(H + c.begin, H + c.end, h_saved_.begin() + std::ptrdiff_t(c.begin));
+      });
       run_graph();
       all_active_ = saved_all;
       if (!invalid_.load()) break;
-      std::copy(h_saved_.begin(), h_saved_.end(), parts_.column(Field::smoothing_length));
+      for_cells(cell_active_, [&](const Cell& c) {
+        std::copy(h_saved_.begin() + std::ptrdiff_t(c.begin),
+                  h_saved_.begin() + std::ptrdiff_t(c.end), H + c.begin);
+      });
       // A drift violation is found by every drift (deterministic); an H overflow
       // only counts when the lists were valid (otherwise its detection depends on timing).
       if (!invalid_drift_.load()) ++boost;
@@ -796,6 +816,12 @@ class Engine final : public Simulation {
 
   const Cell& task_cell(int t) const {
     return space_.cell(space_.task_cells()[static_cast<std::size_t>(t)]);
+  }
+  // f(cell) for the task cells t with flags[t] set.
+  template <class F>
+  void for_cells(const std::vector<char>& flags, F&& f) const {
+    for (std::size_t t = 0; t < flags.size(); ++t)
+      if (flags[t]) f(task_cell(static_cast<int>(t)));
   }
 
   template <class F>
