@@ -82,8 +82,8 @@ sphs_add_validation_run(noh_3d ${ex}/noh_3d CHECKER ${check} noh @WORK@/output
   ${conserved} --max-drift 0.03)
 # Noh 3D resolved: SPHS/HOCT4 needs R_s/H >> 2, ~1e7 particles (blocked by compute; the run
 # above fails with 9.5 of 64), so the scene, engine and checker are validated at the
-# same H with classic/cubic-48 at 110^3 (1.33e6 particles, 30 min on 2 threads):
-# measured 59.99 (6.3% low), 0 NaN; momentum 8.5e-18, mass 0, energy 8.1e-4 (without
+# same H with classic/cubic-48 at 110^3 (1.33e6 particles, 26 min on 2 threads):
+# measured 60.01 (6.2% low), 0 NaN; momentum 1.1e-17, mass 0, energy 8.1e-4 (without
 # conservative pairs 60.05, momentum 4.5e-7 on 5 bins, energy 3.6e-4).
 sphs_add_validation_run(noh_3d_classic_110 ${ex}/noh_3d TIMEOUT 5400
   OVERRIDES Scene:particles_per_side=110 SPH:scheme=classic SPH:kernel=cubic SPH:neighbours=48
