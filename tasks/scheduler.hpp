@@ -135,7 +135,7 @@ class Scheduler {
   template <class Body>
   RunStatistics run(TaskGraph& graph, Body&& body, TaskProfile* profile = nullptr);
 
-  // Runs f() on the calling thread inside this scheduler's arena, so that TBB
+  // Runs f() inside this scheduler's arena and waits for it, so that TBB
   // parallelism inside f (the space's rebuild, say) uses exactly this
   // scheduler's threads, not the machine's.
   template <class F>

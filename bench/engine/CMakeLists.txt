@@ -10,4 +10,4 @@ target_link_libraries(bench_gather_ab PRIVATE sphs_space sphs_physics sphs_optio
 # One Space::rebuild of a jittered lattice: top grid and 1 vs 2 threads A/B:
 # build/bench/engine/bench_rebuild [--side 100] [--reps 3] [--jitter 0.2]
 add_executable(bench_rebuild bench_rebuild.cpp)
-target_link_libraries(bench_rebuild PRIVATE sphs_space TBB::tbb)
+target_link_libraries(bench_rebuild PRIVATE sphs_space sphs_physics TBB::tbb)

@@ -17,9 +17,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <random>
+#include <utility>
 #include <vector>
 
+#include "harness/small_box.hpp"
+#include "hydro/classic/classic_scheme.hpp"
 #include "particles/box.hpp"
 #include "space/space.hpp"
 
@@ -27,22 +29,16 @@ namespace {
 
 using namespace sphs;
 
-ParticleData jittered_lattice(int side, double H, double jitter, unsigned seed) {
-  const std::size_t n = std::size_t(side) * std::size_t(side) * std::size_t(side);
-  ParticleData p(n);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-0.5, 0.5);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t idx[3] = {k % side, k / side % side, k / (std::size_t(side) * side)};
-    for (int d = 0; d < 3; ++d) {
-      const double x = (double(idx[d]) + 0.5 + jitter * u(rng)) / side;
-      p.at(Field::position, k, d) = x - std::floor(x);
-    }
-    p.at(Field::smoothing_length, k) = H;
-    p.at(Field::mass, k) = 1.0 / double(n);
-    p.id()[k] = static_cast<std::int64_t>(k + 1);
-  }
-  return p;
+// A classic/cubic particle set (its fields are what a rebuild permutes) on a
+// lattice displaced by up to +-jitter/2 spacings (physics/harness/small_box.hpp).
+ParticleData jittered_lattice(int side, double H, double jitter, std::uint64_t seed) {
+  using Scheme = ClassicScheme<3, kernels::CubicKernel>;
+  SmallBox<Scheme> box(Scheme(ClassicParameters{}, EquationOfState::ideal_gas(5.0 / 3.0)),
+                       Box{3, {1.0, 1.0, 1.0}, true});
+  box.perturbed_lattice(side, 0.5 * jitter, seed).set_smoothing_length([H](const Vec3&) {
+    return H;
+  });
+  return std::move(box.particles());
 }
 
 struct Timing {

@@ -233,9 +233,9 @@ class Engine final : public Simulation {
     report.bin_max = -1;
     for (int cell : space_.task_cells()) {
       const Cell& c = space_.cell(cell);
-      if (c.ti_end_min != ti_current_) continue;
+      if (!has_active(c)) continue;
       for (std::size_t i = c.begin; i < c.end; ++i)
-        if (ti_end_[i] == ti_current_) {
+        if (is_active(i)) {
           ++report.active;
           report.bin_min = std::min<int>(report.bin_min, parts_.time_bin()[i]);
           report.bin_max = std::max<int>(report.bin_max, parts_.time_bin()[i]);
@@ -441,6 +441,8 @@ class Engine final : public Simulation {
     return std::clamp(ti_of(t), ti_current_, hi);
   }
   bool is_active(std::size_t i) const { return all_active_ || ti_end_[i] == ti_current_; }
+  // The cell holds an active particle (its earliest step end is now).
+  bool has_active(const Cell& c) const { return all_active_ || c.ti_end_min == ti_current_; }
 
   // ---- rebuild and graph --------------------------------------------------------------
   // boost > 0 widens the H margin 4^boost-fold for this rebuild (after an H
@@ -619,8 +621,7 @@ class Engine final : public Simulation {
     // Start-up and snapshot passes treat every particle as active.
     if (mode == Mode::init || mode == Mode::density_only || mode == Mode::hydro_only)
       all_active_ = true;
-    for (std::size_t t = 0; t < nt; ++t)
-      cell_active_[t] = all_active_ || space_.cell(tcs[t]).ti_end_min == ti_current_;
+    for (std::size_t t = 0; t < nt; ++t) cell_active_[t] = has_active(space_.cell(tcs[t]));
     for (std::size_t t = 0; t < nt; ++t) {
       bool near = cell_active_[t] != 0;
       if (!near)

@@ -332,7 +332,7 @@ bool Space::cells_interact(const Cell& a, const Cell& b, const std::array<double
 }
 
 void Space::walk_task_cells(int a, int b, const std::array<double, 3>& shift,
-                            std::vector<std::vector<Interaction>>& lists) {
+                            std::vector<std::vector<Interaction>>& lists) const {
   const Cell& A = cells_[static_cast<std::size_t>(a)];
   const Cell& B = cells_[static_cast<std::size_t>(b)];
   if (!cells_interact(A, B, shift)) return;

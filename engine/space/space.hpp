@@ -132,7 +132,7 @@ class Space {
              std::vector<std::size_t>& scratch, bool above_task_level);
   bool cells_interact(const Cell& a, const Cell& b, const std::array<double, 3>& shift) const;
   void walk_task_cells(int a, int b, const std::array<double, 3>& shift,
-                       std::vector<std::vector<Interaction>>& lists);
+                       std::vector<std::vector<Interaction>>& lists) const;
   void walk_blocks(int a, int b, const std::array<double, 3>& shift,
                    std::vector<BlockPair>& out) const;
 
