@@ -65,6 +65,7 @@ if(NOT SPHS_GIT_REVISION)
 endif()
 
 add_subdirectory(physics)
+add_subdirectory(examples/common)  # the analytic solutions (validation)
 add_subdirectory(tasks)
 add_subdirectory(engine)
 

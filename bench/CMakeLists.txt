@@ -1,6 +1,5 @@
 # Benchmarks: speed and memory are measured here, never asserted in tests.
-foreach(sub engine trade throughput tasks)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
+# (bench/trade is a script: bash bench/trade/run.sh.)
+foreach(sub engine throughput tasks)
+  add_subdirectory(${sub})
 endforeach()

@@ -1,4 +1,4 @@
-# physics/: pure numerics over particle data (owner: physics-core).
+# physics/: pure numerics over particle data.
 # Mostly header-only (kernels and pair functions must inline into the loops);
 # the few non-hot functions (failure reports) live in .cpp files.
 add_library(sphs_physics STATIC
@@ -8,7 +8,3 @@ target_include_directories(sphs_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The error types (support/errors.hpp) live in physics, the lowest layer; the engine
 # re-exports them as core/error.hpp.
 target_link_libraries(sphs_physics PUBLIC sphs_options)
-
-# The schemes helper adds its translation units (if any) here with
-# target_sources(sphs_physics PRIVATE ...).
-include(hydro/sources.cmake OPTIONAL)

@@ -1,24 +1,13 @@
-# engine/app: the `sphs` executable (owner: foundation).
+# engine/app: the `sphs` executable.
 
 # The scenes' declared keys -> parameter schema rows. A library of its own so that
 # tests loading parameter files with a Scene section can link it too.
-if(TARGET sphs_scene)
-  add_library(sphs_scene_parameters STATIC scene_parameters.cpp)
-  target_link_libraries(sphs_scene_parameters PUBLIC sphs_params sphs_scene)
-endif()
+add_library(sphs_scene_parameters STATIC scene_parameters.cpp)
+target_link_libraries(sphs_scene_parameters PUBLIC sphs_params sphs_scene)
 
 add_executable(sphs main.cpp)
-target_link_libraries(sphs PRIVATE sphs_params sphs_units sphs_log CLI11::CLI11)
-if(TARGET sphs_scene_parameters)
-  target_link_libraries(sphs PRIVATE sphs_scene_parameters)
-  target_compile_definitions(sphs PRIVATE SPHS_HAVE_SCENES)
-endif()
-if(TARGET sphs_runner)
-  target_link_libraries(sphs PRIVATE sphs_runner)
-else()
-  # TEMPORARY until engine/runner exists.
-  target_sources(sphs PRIVATE commands_stub.cpp)
-endif()
+target_link_libraries(sphs PRIVATE sphs_params sphs_units sphs_log sphs_scene_parameters
+                      sphs_runner CLI11::CLI11)
 set_target_properties(sphs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # docs/parameters.md is generated from the schema: cmake --build <dir> --target parameters_doc

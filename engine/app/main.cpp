@@ -82,9 +82,7 @@ int dispatch(CLI::App& app, CLI::App* run, CLI::App* check, CLI::App* ic, Comman
 }  // namespace
 
 int main(int argc, char** argv) {
-#ifdef SPHS_HAVE_SCENES
   sphs::register_builtin_scene_parameters();  // Scene:name and its keys become valid
-#endif
   CLI::App app{
       "sphs - smoothed particle hydrodynamics (SPHS, OSPH, classic SPH) on a "
       "dependency-driven task graph"};

@@ -1,4 +1,5 @@
-// GADGET/SWIFT HDF5 initial conditions -> InitialConditions (swift-notes.md 5.1).
+// GADGET/SWIFT HDF5 initial conditions -> InitialConditions (docs/conventions.md
+// "Snapshots and initial conditions").
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -48,10 +49,11 @@ class IcReader {
     return std::nullopt;
   }
 
-  // Opens /PartType0/<name> and checks it is n values (columns == 1: shape (n)
+  // Opens /<type group>/<name> and checks it is n values (columns == 1: shape (n)
   // or (n, 1)) or n x columns of a numeric type.
-  H5Handle open_checked(hid_t group, const std::string& name, std::size_t n, int columns) const {
-    const std::string where = "dataset /PartType0/" + name;
+  H5Handle open_checked(hid_t group, const std::string& name, std::size_t n, int columns,
+                        int type) const {
+    const std::string where = "dataset /PartType" + std::to_string(type) + "/" + name;
     H5Handle dset(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!dset.valid()) fail("cannot open " + where + " (truncated or corrupt file?)");
     H5Handle space(H5Dget_space(dset.get()), H5Sclose);
@@ -65,8 +67,8 @@ class IcReader {
       fail(where + " has shape " + shape_text(rank, dims) + ", expected (N" +
            (columns == 1 ? std::string(")") : ", " + std::to_string(columns) + ")"));
     if (dims[0] != n)
-      fail(where + " has " + std::to_string(dims[0]) +
-           " rows but Header/NumPart_ThisFile[0] = " + std::to_string(n));
+      fail(where + " has " + std::to_string(dims[0]) + " rows but Header/NumPart_ThisFile[" +
+           std::to_string(type) + "] = " + std::to_string(n));
     H5Handle ftype(H5Dget_type(dset.get()), H5Tclose);
     const H5T_class_t cls = H5Tget_class(ftype.get());
     if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(where + " is not numeric");
@@ -75,22 +77,24 @@ class IcReader {
 
   // Row-major doubles (HDF5 converts float32 and integer files).
   std::vector<double> read_doubles(hid_t group, const std::string& name, std::size_t n,
-                                   int columns) const {
-    const H5Handle dset = open_checked(group, name, n, columns);
+                                   int columns, int type = 0) const {
+    const H5Handle dset = open_checked(group, name, n, columns, type);
     std::vector<double> out(n * columns);
     if (!out.empty() &&
         H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-      fail("cannot read dataset /PartType0/" + name + " (truncated or corrupt file?)");
+      fail("cannot read dataset /PartType" + std::to_string(type) + "/" + name +
+           " (truncated or corrupt file?)");
     return out;
   }
 
-  std::vector<std::int64_t> read_ids(hid_t group, std::size_t n) const {
-    if (!io::has_link(group, "ParticleIDs")) fail("missing dataset /PartType0/ParticleIDs");
-    const H5Handle dset = open_checked(group, "ParticleIDs", n, 1);
+  std::vector<std::int64_t> read_ids(hid_t group, std::size_t n, int type = 0) const {
+    const std::string where = "/PartType" + std::to_string(type) + "/ParticleIDs";
+    if (!io::has_link(group, "ParticleIDs")) fail("missing dataset " + where);
+    const H5Handle dset = open_checked(group, "ParticleIDs", n, 1, type);
     std::vector<std::int64_t> out(n);
     if (n > 0 &&
         H5Dread(dset.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-      fail("cannot read dataset /PartType0/ParticleIDs (truncated or corrupt file?)");
+      fail("cannot read dataset " + where + " (truncated or corrupt file?)");
     return out;
   }
 
@@ -105,9 +109,12 @@ class IcReader {
   H5Handle file_;
 };
 
-// Particle count of type 0 from NumPart_ThisFile (preferred) or NumPart_Total
-// (+ HighWord << 32, GADGET's split of 64-bit counts).
-std::size_t gas_count(const IcReader& r, hid_t header) {
+// Particle count of `type` from NumPart_ThisFile (preferred) or NumPart_Total
+// (+ HighWord << 32, GADGET's split of 64-bit counts); 0 for a type the arrays do
+// not reach.
+std::size_t type_count(const IcReader& r, hid_t header, int type) {
+  const auto k = static_cast<std::size_t>(type);
+  const std::string t = std::to_string(type);
   const auto total = io::read_attribute_int64s(header, "NumPart_Total");
   const auto high = io::read_attribute_int64s(header, "NumPart_Total_HighWord");
   const auto this_file = io::read_attribute_int64s(header, "NumPart_ThisFile");
@@ -115,22 +122,37 @@ std::size_t gas_count(const IcReader& r, hid_t header) {
   std::optional<std::int64_t> n_total;
   if (total) {
     if (total->empty()) r.fail("attribute Header/NumPart_Total is empty");
-    std::int64_t n = (*total)[0] & 0xffffffffLL;
-    if (high && !high->empty()) n += (*high)[0] << 32;
+    std::int64_t n = k < total->size() ? (*total)[k] & 0xffffffffLL : 0;
+    if (high && k < high->size()) n += (*high)[k] << 32;
     n_total = n;
   }
   std::int64_t n = n_total.value_or(0);
   if (this_file) {
     if (this_file->empty()) r.fail("attribute Header/NumPart_ThisFile is empty");
-    if (n_total && (*this_file)[0] != *n_total)
-      r.fail("Header/NumPart_ThisFile[0] = " + std::to_string((*this_file)[0]) +
-             " differs from Header/NumPart_Total[0] = " + std::to_string(*n_total) +
+    const std::int64_t here = k < this_file->size() ? (*this_file)[k] : 0;
+    if (n_total && here != *n_total)
+      r.fail("Header/NumPart_ThisFile[" + t + "] = " + std::to_string(here) +
+             " differs from Header/NumPart_Total[" + t + "] = " + std::to_string(*n_total) +
              " (multi-file ICs are not supported; merge them first)");
-    n = (*this_file)[0];
+    n = here;
   }
-  if (n < 0) r.fail("Header/NumPart_Total[0] is negative");
+  if (n < 0) r.fail("Header/NumPart_Total[" + t + "] is negative");
   return static_cast<std::size_t>(n);
 }
+
+// The particle types sphs evolves: gas and dark matter. Others are refused rather
+// than silently dropped.
+void check_types(const IcReader& r, hid_t header) {
+  const char* names[6] = {"gas", "dark matter", "PartType2", "PartType3", "stars", "black holes"};
+  for (int type = 2; type < 6; ++type)
+    if (type_count(r, header, type) > 0)
+      r.fail("Header/NumPart_ThisFile[" + std::to_string(type) + "] = " +
+             std::to_string(type_count(r, header, type)) + " (" + names[type] +
+             "): sphs reads gas (PartType0) and dark matter (PartType1) only");
+}
+
+// /PartType1: collisionless particles; Masses or Header/MassTable[1].
+void read_dark_matter(const IcReader& r, hid_t header, std::size_t n, int dim, ParticleData& dm);
 
 int header_dimension(const IcReader& r, hid_t header) {
   if (!io::has_attribute(header, "Dimension")) return 3;  // SWIFT's default
@@ -201,7 +223,7 @@ std::size_t initial_conditions_particle_count(const std::filesystem::path& path)
   IcReader r(path);
   r.open();
   const H5Handle header = r.open_group("Header");
-  return gas_count(r, header.get());
+  return type_count(r, header.get(), 0);
 }
 
 InitialConditions read_initial_conditions(const std::filesystem::path& path, const Box& expected,
@@ -213,15 +235,19 @@ InitialConditions read_initial_conditions(const std::filesystem::path& path, con
 
   const H5Handle header = r.open_group("Header");
   read_header(r, header.get(), expected, ic);
-  const std::size_t n = gas_count(r, header.get());
-  const H5Handle gas = r.open_group("PartType0");
-  const hid_t g = gas.get();
-
+  check_types(r, header.get());
+  const int dim = expected.dimension;
+  const std::size_t n_dm = type_count(r, header.get(), 1);
+  if (n_dm > 0) read_dark_matter(r, header.get(), n_dm, dim, ic.dark_matter);
+  const std::size_t n = type_count(r, header.get(), 0);
   FieldSet active = fields;
   active.add({Field::position, Field::velocity, Field::mass, Field::smoothing_length,
               Field::entropy, Field::density});
   ic.gas = ParticleData(n, active);
-  const int dim = expected.dimension;
+  // A file of dark matter alone needs no PartType0 group.
+  if (n == 0 && n_dm > 0 && !io::has_link(r.file(), "PartType0")) return ic;
+  const H5Handle gas = r.open_group("PartType0");
+  const hid_t g = gas.get();
 
   auto require = [&](std::initializer_list<const char*> names) {
     const auto name = IcReader::find(g, names);
@@ -266,5 +292,29 @@ InitialConditions read_initial_conditions(const std::filesystem::path& path, con
     copy_column(ic.gas, Field::density, r.read_doubles(g, *name, n, 1), 1, 1);
   return ic;
 }
+
+namespace {
+
+void read_dark_matter(const IcReader& r, hid_t header, std::size_t n, int dim, ParticleData& dm) {
+  const H5Handle group = r.open_group("PartType1");
+  const hid_t g = group.get();
+  dm = ParticleData(n, collisionless_fields());
+  for (const char* name : {"Coordinates", "Velocities"})
+    if (!io::has_link(g, name)) r.fail(std::string("missing dataset /PartType1/") + name);
+  copy_column(dm, Field::position, r.read_doubles(g, "Coordinates", n, 3, 1), 3, dim);
+  copy_column(dm, Field::velocity, r.read_doubles(g, "Velocities", n, 3, 1), 3, dim);
+  const std::vector<std::int64_t> ids = r.read_ids(g, n, 1);
+  std::copy(ids.begin(), ids.end(), dm.id());
+  if (io::has_link(g, "Masses")) {
+    copy_column(dm, Field::mass, r.read_doubles(g, "Masses", n, 1, 1), 1, 1);
+  } else {
+    const auto table = io::read_attribute_doubles(header, "MassTable");
+    if (!table || table->size() < 2 || !((*table)[1] > 0))
+      r.fail("missing dataset /PartType1/Masses (and Header/MassTable[1] is not > 0)");
+    std::fill_n(dm.column(Field::mass), n, (*table)[1]);
+  }
+}
+
+}  // namespace
 
 }  // namespace sphs

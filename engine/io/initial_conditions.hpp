@@ -6,7 +6,7 @@
 #include <string>
 
 #include "particles/box.hpp"
-#include "particles/particle_data.hpp"
+#include "particles/particle_set.hpp"
 
 namespace sphs {
 
@@ -24,12 +24,22 @@ enum class ThermalColumn { internal_energy, entropy, pressure };
 struct InitialConditions {
   // Gas particles (PartType0); the `entropy` column holds thermal_column() (above).
   ParticleData gas;
+  // Dark matter (PartType1): position, velocity, mass, id.
+  ParticleData dark_matter;
   Box box;
   double time = 0;
   bool entropy_flag = false;            // Header/Flag_Entropy_ICs (scenes may set A directly)
   bool pressure_given = false;          // scenes only: the column holds P (overrides the flag)
   bool smoothing_length_given = false;  // every particle had a SmoothingLength > 0
   std::string source;                   // file path or "scene <name>", for error messages
+
+  // Every species, as the engine takes them (a copy).
+  ParticleSet particles() const {
+    ParticleSet set(gas);
+    set.dark_matter() = dark_matter;
+    return set;
+  }
+  std::size_t total() const { return gas.size() + dark_matter.size(); }
 
   ThermalColumn thermal_column() const {
     if (pressure_given) return ThermalColumn::pressure;
@@ -48,7 +58,10 @@ struct InitialConditions {
   }
 };
 
-// Reads /Header and /PartType0 of a single-file GADGET/SWIFT HDF5 IC or snapshot.
+// Reads /Header, /PartType0 (gas) and /PartType1 (dark matter: Coordinates,
+// Velocities, ParticleIDs, Masses or Header/MassTable[1]) of a single-file
+// GADGET/SWIFT HDF5 IC or snapshot; a type is read when Header/NumPart_ThisFile
+// counts particles of it, and particles of the other types are refused.
 // `expected` gives the run's dimension (checked against Header/Dimension, default 3)
 // and periodicity; the box size comes from Header/BoxSize (scalar or 3-vector).
 // Accepts singular IC names and SWIFT's plural snapshot names (SmoothingLengths,
@@ -62,14 +75,15 @@ InitialConditions read_initial_conditions(const std::filesystem::path& path, con
 // Header/Dimension of an IC file (3 when absent), for runs that take the
 // dimension from the file (InitialConditions:dimension = 0). Throws InputError.
 int initial_conditions_dimension(const std::filesystem::path& path);
-// Gas particle count from the header alone (restarts check it against the checkpoint).
+// Gas particle count from the header alone.
 std::size_t initial_conditions_particle_count(const std::filesystem::path& path);
 
 // Checks before step 0, in this order, each failure an InputError naming
 // ic.source, the particle id and the dataset name: NaN/Inf in any field,
-// negative id, mass <= 0, internal energy (or entropy) < 0, duplicate ids,
-// outside a closed box (a periodic box wraps positions into [0, L)), coincident
-// particles. Then missing or non-positive smoothing lengths get a guess from
+// negative id, mass <= 0, internal energy (or entropy) < 0, duplicate ids (over
+// every species), outside a closed box (a periodic box wraps positions into
+// [0, L)), coincident gas particles; the same for dark matter where it applies.
+// Then missing or non-positive smoothing lengths get a guess from
 // the local number density n (grid count): N_H = V_D H^D n, V_1 = 2, V_2 = pi,
 // V_3 = 4 pi / 3, with N_H = target_neighbours.
 void validate_initial_conditions(InitialConditions& ic, double target_neighbours);

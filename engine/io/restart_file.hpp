@@ -31,7 +31,7 @@
 
 namespace sphs::io {
 
-inline constexpr std::uint32_t restart_format_version = 1;
+inline constexpr std::uint32_t restart_format_version = 2;
 
 // CRC-32 update: crc32_update(0, data, n) is the CRC of n bytes; chains over pieces.
 std::uint32_t crc32_update(std::uint32_t crc, const void* data, std::size_t n);

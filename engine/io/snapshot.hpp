@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "particles/box.hpp"
-#include "particles/particle_data.hpp"
+#include "particles/particle_set.hpp"
 
 namespace sphs {
 
@@ -57,6 +57,10 @@ std::filesystem::path xdmf_path(const SnapshotMetadata& meta);
 // when writing fails midway (e.g. disk full); the temporary file is removed.
 std::filesystem::path write_snapshot(const SnapshotMetadata& meta, const ParticleData& gas,
                                      std::span<const double> internal_energy = {});
+// Every species: /PartType0 as above, and /PartType1 (Coordinates, Velocities, Masses,
+// ParticleIDs, TimeBin) when there is dark matter.
+std::filesystem::path write_snapshot(const SnapshotMetadata& meta, const ParticleSet& particles,
+                                     std::span<const double> internal_energy = {});
 
 // Output times t_k = time_first + k * delta_time <= time_end (computed, not
 // accumulated, so no drift), or the sorted entries of output_list within
@@ -67,7 +71,7 @@ std::vector<double> snapshot_times(double time_first, double delta_time, double 
                                    const std::vector<double>& output_list = {});
 
 namespace io::testing {
-// Called after each /PartType0 dataset is written with its name (tests kill the
+// Called after each particle dataset is written with its name (tests kill the
 // process there to simulate a crash mid-write). nullptr = no hook.
 using WriteHook = void (*)(const char* dataset);
 void set_write_hook(WriteHook hook);

@@ -2,6 +2,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <span>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -75,15 +76,19 @@ class Writer {
     return g;
   }
 
-  void header(std::size_t n) {
+  // counts[k]: the particles of type k.
+  void header(const std::array<std::size_t, 2>& counts) {
     const H5Handle h = group("Header");
     const hid_t g = h.get();
     const Box& box = meta_.box;
     std::vector<std::int64_t> this_file(6, 0);
     std::vector<std::uint32_t> total(6, 0), high(6, 0);
-    this_file[0] = static_cast<std::int64_t>(n);
-    total[0] = static_cast<std::uint32_t>(n & 0xffffffffu);
-    high[0] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) >> 32);
+    for (std::size_t k = 0; k < counts.size(); ++k) {
+      const std::size_t n = counts[k];
+      this_file[k] = static_cast<std::int64_t>(n);
+      total[k] = static_cast<std::uint32_t>(n & 0xffffffffu);
+      high[k] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) >> 32);
+    }
     // yt's GADGET-HDF5 frontend (4.1) only accepts a scalar BoxSize (GADGET's own
     // convention), so a cubic box is written as one value; other boxes need SWIFT's
     // 3-vector (yt's GADGET frontend cannot load those). Our reader accepts both.
@@ -145,14 +150,16 @@ class Writer {
     check(ok, "/Code");
   }
 
-  // One /PartType0 dataset; `data` is row-major n x columns in memory type `type`.
+  // One dataset of the current particle group; `data` is row-major n x columns in
+  // memory type `type`.
   void dataset(hid_t group, const std::string& name, hid_t type, const void* data, std::size_t n,
                int columns, const char* xdmf_type, int precision) {
+    const std::string where = "/" + groups_.back().name + "/" + name;
     const H5Handle d = io::write_dataset(group, name, type, data, n, columns);
-    check(d.valid(), "dataset /PartType0/" + name);
+    check(d.valid(), "dataset " + where);
     check(io::write_unit_attributes(d.get(), io::unit_dimensions(name, meta_.gamma), meta_.units),
-          "unit attributes of /PartType0/" + name);
-    written_.push_back({name, columns, xdmf_type, precision});
+          "unit attributes of " + where);
+    groups_.back().datasets.push_back({name, columns, xdmf_type, precision});
     if (io::testing::g_write_hook != nullptr) io::testing::g_write_hook(name.c_str());
   }
 
@@ -172,6 +179,7 @@ class Writer {
 
   void particles(const ParticleData& gas, std::span<const double> internal_energy) {
     const H5Handle h = group("PartType0");
+    groups_.push_back({"PartType0", gas.size(), {}});
     const hid_t g = h.get();
     const std::size_t n = gas.size();
     field(g, gas, Field::position, "Coordinates");
@@ -194,16 +202,29 @@ class Writer {
     dataset(g, "TimeBin", H5T_NATIVE_INT8, gas.time_bin(), n, 1, "Char", 1);
   }
 
+  // /PartType1: collisionless particles (SWIFT's dark matter datasets).
+  void dark_matter(const ParticleData& dm) {
+    const H5Handle h = group("PartType1");
+    groups_.push_back({"PartType1", dm.size(), {}});
+    const hid_t g = h.get();
+    const std::size_t n = dm.size();
+    field(g, dm, Field::position, "Coordinates");
+    field(g, dm, Field::velocity, "Velocities");
+    field(g, dm, Field::mass, "Masses");
+    dataset(g, "ParticleIDs", H5T_NATIVE_INT64, dm.id(), n, 1, "Int", 8);
+    dataset(g, "TimeBin", H5T_NATIVE_INT8, dm.time_bin(), n, 1, "Char", 1);
+  }
+
   // Closing flushes: a full disk often shows up only here.
   void close() { check(file_.reset(), "closing the file"); }
 
-  const std::vector<io::XdmfDataset>& written() const { return written_; }
+  const std::vector<io::XdmfGroup>& written() const { return groups_; }
 
  private:
   const SnapshotMetadata& meta_;
   std::string final_name_;
   H5Handle file_;
-  std::vector<io::XdmfDataset> written_;
+  std::vector<io::XdmfGroup> groups_;
 };
 
 void write_text_safely(const std::filesystem::path& path, const std::string& text) {
@@ -232,28 +253,47 @@ std::filesystem::path xdmf_path(const SnapshotMetadata& meta) {
   return meta.subdir / numbered(meta, ".xmf");
 }
 
-std::filesystem::path write_snapshot(const SnapshotMetadata& meta, const ParticleData& gas,
-                                     std::span<const double> internal_energy) {
+namespace {
+
+// The gas group is written whenever there is gas or nothing else (a file with no
+// particles at all still has its PartType0, as before species existed).
+std::filesystem::path write_species(const SnapshotMetadata& meta, const ParticleData& gas,
+                                    const ParticleData* dark_matter,
+                                    std::span<const double> internal_energy) {
   io::silence_hdf5_errors();
   const std::filesystem::path final_path = snapshot_path(meta);
   io::ensure_writable_folder(final_path.parent_path());
-  std::vector<io::XdmfDataset> written;
+  const std::size_t n_dm = dark_matter ? dark_matter->size() : 0;
+  std::vector<io::XdmfGroup> written;
   {
     io::SafeFile out(final_path);
     Writer w(meta, out.temp_path(), final_path.string());
-    w.header(gas.size());
+    w.header({gas.size(), n_dm});
     w.units();
     w.parameters();
     w.code();
-    w.particles(gas, internal_energy);
+    if (gas.size() > 0 || n_dm == 0) w.particles(gas, internal_energy);
+    if (n_dm > 0) w.dark_matter(*dark_matter);
     w.close();
     out.commit();
     written = w.written();
   }
   if (meta.write_xdmf)
-    write_text_safely(xdmf_path(meta), io::xdmf_text(final_path.filename().string(), meta.time,
-                                                     gas.size(), written));
+    write_text_safely(xdmf_path(meta),
+                      io::xdmf_text(final_path.filename().string(), meta.time, written));
   return final_path;
+}
+
+}  // namespace
+
+std::filesystem::path write_snapshot(const SnapshotMetadata& meta, const ParticleData& gas,
+                                     std::span<const double> internal_energy) {
+  return write_species(meta, gas, nullptr, internal_energy);
+}
+
+std::filesystem::path write_snapshot(const SnapshotMetadata& meta, const ParticleSet& particles,
+                                     std::span<const double> internal_energy) {
+  return write_species(meta, particles.gas(), &particles.dark_matter(), internal_energy);
 }
 
 }  // namespace sphs

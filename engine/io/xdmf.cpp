@@ -4,37 +4,41 @@
 
 namespace sphs::io {
 
-std::string xdmf_text(const std::string& hdf5_file_name, double time, std::size_t n,
-                      const std::vector<XdmfDataset>& datasets) {
+std::string xdmf_text(const std::string& hdf5_file_name, double time,
+                      const std::vector<XdmfGroup>& groups) {
   std::ostringstream x;
   x.precision(17);
-  auto item = [&](const XdmfDataset& d, const char* indent) {
-    x << indent << "<DataItem Dimensions=\"" << n;
-    if (d.columns > 1) x << ' ' << d.columns;
-    x << "\" NumberType=\"" << d.number_type << "\" Precision=\"" << d.precision
-      << "\" Format=\"HDF\">" << hdf5_file_name << ":/PartType0/" << d.name << "</DataItem>\n";
-  };
   x << "<?xml version=\"1.0\" ?>\n"
     << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
     << "<Xdmf xmlns:xi=\"http://www.w3.org/2003/XInclude\" Version=\"3.0\">\n"
-    << " <Domain>\n"
-    << "  <Grid Name=\"PartType0\" GridType=\"Uniform\">\n"
-    << "   <Time Value=\"" << time << "\"/>\n"
-    << "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n";
-  for (const XdmfDataset& d : datasets) {
-    if (d.name != "Coordinates") continue;
-    x << "   <Geometry GeometryType=\"XYZ\">\n";
-    item(d, "    ");
-    x << "   </Geometry>\n";
+    << " <Domain>\n";
+  for (const XdmfGroup& g : groups) {
+    auto item = [&](const XdmfDataset& d, const char* indent) {
+      x << indent << "<DataItem Dimensions=\"" << g.n;
+      if (d.columns > 1) x << ' ' << d.columns;
+      x << "\" NumberType=\"" << d.number_type << "\" Precision=\"" << d.precision
+        << "\" Format=\"HDF\">" << hdf5_file_name << ":/" << g.name << "/" << d.name
+        << "</DataItem>\n";
+    };
+    x << "  <Grid Name=\"" << g.name << "\" GridType=\"Uniform\">\n"
+      << "   <Time Value=\"" << time << "\"/>\n"
+      << "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << g.n << "\"/>\n";
+    for (const XdmfDataset& d : g.datasets) {
+      if (d.name != "Coordinates") continue;
+      x << "   <Geometry GeometryType=\"XYZ\">\n";
+      item(d, "    ");
+      x << "   </Geometry>\n";
+    }
+    for (const XdmfDataset& d : g.datasets) {
+      if (d.name == "Coordinates") continue;
+      x << "   <Attribute Name=\"" << d.name << "\" AttributeType=\""
+        << (d.columns == 3 ? "Vector" : "Scalar") << "\" Center=\"Node\">\n";
+      item(d, "    ");
+      x << "   </Attribute>\n";
+    }
+    x << "  </Grid>\n";
   }
-  for (const XdmfDataset& d : datasets) {
-    if (d.name == "Coordinates") continue;
-    x << "   <Attribute Name=\"" << d.name << "\" AttributeType=\""
-      << (d.columns == 3 ? "Vector" : "Scalar") << "\" Center=\"Node\">\n";
-    item(d, "    ");
-    x << "   </Attribute>\n";
-  }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  x << " </Domain>\n</Xdmf>\n";
   return x.str();
 }
 

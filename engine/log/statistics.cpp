@@ -9,39 +9,68 @@
 
 namespace sphs {
 
-GlobalStatistics compute_statistics(const ParticleData& gas, const std::array<double, 3>& centre,
-                                    const double* internal_energy, const double* potential_energy) {
+namespace {
+
+// Long-double sums over particles in index order, species after species.
+struct Sums {
   long double kinetic = 0, internal = 0, potential = 0, mass = 0;
   long double p[3] = {0, 0, 0}, l[3] = {0, 0, 0};
-  const std::size_t n = gas.size();
-  const double* m = gas.column(Field::mass);
-  const double* x[3] = {gas.column(Field::position, 0), gas.column(Field::position, 1),
-                        gas.column(Field::position, 2)};
-  const double* v[3] = {gas.column(Field::velocity, 0), gas.column(Field::velocity, 1),
-                        gas.column(Field::velocity, 2)};
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r[3] = {x[0][i] - centre[0], x[1][i] - centre[1], x[2][i] - centre[2]};
-    const double u[3] = {v[0][i], v[1][i], v[2][i]};
-    mass += m[i];
-    kinetic += 0.5 * m[i] * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    if (internal_energy) internal += m[i] * internal_energy[i];
-    if (potential_energy) potential += potential_energy[i];
-    for (int d = 0; d < 3; ++d) p[d] += m[i] * u[d];
-    l[0] += m[i] * (r[1] * u[2] - r[2] * u[1]);
-    l[1] += m[i] * (r[2] * u[0] - r[0] * u[2]);
-    l[2] += m[i] * (r[0] * u[1] - r[1] * u[0]);
+
+  void add(const ParticleData& part, const std::array<double, 3>& centre,
+           const double* internal_energy, const double* potential_energy) {
+    const std::size_t n = part.size();
+    if (n == 0) return;
+    const double* m = part.column(Field::mass);
+    const double* x[3] = {part.column(Field::position, 0), part.column(Field::position, 1),
+                          part.column(Field::position, 2)};
+    const double* v[3] = {part.column(Field::velocity, 0), part.column(Field::velocity, 1),
+                          part.column(Field::velocity, 2)};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r[3] = {x[0][i] - centre[0], x[1][i] - centre[1], x[2][i] - centre[2]};
+      const double u[3] = {v[0][i], v[1][i], v[2][i]};
+      mass += m[i];
+      kinetic += 0.5 * m[i] * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+      if (internal_energy) internal += m[i] * internal_energy[i];
+      if (potential_energy) potential += potential_energy[i];
+      for (int d = 0; d < 3; ++d) p[d] += m[i] * u[d];
+      l[0] += m[i] * (r[1] * u[2] - r[2] * u[1]);
+      l[1] += m[i] * (r[2] * u[0] - r[0] * u[2]);
+      l[2] += m[i] * (r[0] * u[1] - r[1] * u[0]);
+    }
   }
-  GlobalStatistics s;
-  s.kinetic_energy = static_cast<double>(kinetic);
-  s.internal_energy = static_cast<double>(internal);
-  s.potential_energy = static_cast<double>(potential);
-  s.total_energy = static_cast<double>(kinetic + internal + potential);
-  for (int d = 0; d < 3; ++d) {
-    s.momentum[d] = static_cast<double>(p[d]);
-    s.angular_momentum[d] = static_cast<double>(l[d]);
+
+  GlobalStatistics result() const {
+    GlobalStatistics s;
+    s.kinetic_energy = static_cast<double>(kinetic);
+    s.internal_energy = static_cast<double>(internal);
+    s.potential_energy = static_cast<double>(potential);
+    s.total_energy = static_cast<double>(kinetic + internal + potential);
+    for (int d = 0; d < 3; ++d) {
+      s.momentum[d] = static_cast<double>(p[d]);
+      s.angular_momentum[d] = static_cast<double>(l[d]);
+    }
+    s.mass = static_cast<double>(mass);
+    return s;
   }
-  s.mass = static_cast<double>(mass);
-  return s;
+};
+
+}  // namespace
+
+GlobalStatistics compute_statistics(const ParticleData& gas, const std::array<double, 3>& centre,
+                                    const double* internal_energy, const double* potential_energy) {
+  Sums sums;
+  sums.add(gas, centre, internal_energy, potential_energy);
+  return sums.result();
+}
+
+GlobalStatistics compute_statistics(const ParticleSet& particles,
+                                    const std::array<double, 3>& centre,
+                                    const double* internal_energy) {
+  Sums sums;
+  sums.add(particles.gas(), centre, internal_energy, nullptr);
+  for (Species s : all_species())
+    if (s != Species::gas) sums.add(particles[s], centre, nullptr, nullptr);
+  return sums.result();
 }
 
 StatisticsFile::StatisticsFile(const std::filesystem::path& file, const UnitSystem& u, bool append)

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "particles/particle_data.hpp"
+#include "particles/particle_set.hpp"
 #include "units/unit_system.hpp"
 
 namespace sphs {
@@ -28,6 +28,11 @@ struct GlobalStatistics {
 GlobalStatistics compute_statistics(const ParticleData& gas, const std::array<double, 3>& centre,
                                     const double* internal_energy,
                                     const double* potential_energy = nullptr);
+// Every species: the gas (with its internal energy) first, then the others (mass,
+// momentum, kinetic energy, angular momentum).
+GlobalStatistics compute_statistics(const ParticleSet& particles,
+                                    const std::array<double, 3>& centre,
+                                    const double* internal_energy);
 
 // statistics.txt: a header naming the columns and their units, then one line per
 // call of write(), flushed at once so that a crash leaves only complete lines.

@@ -32,6 +32,7 @@ std::uint64_t write_checkpoint(const std::filesystem::path& file, const Checkpoi
   out.string(info.scheme);
   out.string(info.kernel);
   out.value(info.particles);
+  out.value(info.dark_matter_particles);
   out.value(info.step);
   out.value(info.time);
 
@@ -68,6 +69,7 @@ Checkpoint::Checkpoint(const std::filesystem::path& file) : reader_(file) {
   i.scheme = in.string();
   i.kernel = in.string();
   i.particles = in.value<std::uint64_t>();
+  i.dark_matter_particles = in.value<std::uint64_t>();
   i.step = in.value<long long>();
   i.time = in.value<double>();
 

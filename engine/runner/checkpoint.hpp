@@ -29,7 +29,8 @@ struct CheckpointInfo {
   std::string code_version, git_revision;
   int dimension = 3;
   std::string scheme, kernel;
-  std::uint64_t particles = 0;
+  std::uint64_t particles = 0;              // gas
+  std::uint64_t dark_matter_particles = 0;  // collisionless
   long long step = 0;
   double time = 0.0;
 

@@ -28,7 +28,6 @@
 #include "runner/run_setup.hpp"
 #include "runner/simulation.hpp"
 #include "runner/stop_signal.hpp"
-#include "runner/task_types.hpp"
 #include "scheduler.hpp"
 #include "space/space.hpp"
 #include "task_graph.hpp"
@@ -46,22 +45,37 @@ std::string number_text(double v) {
   return s.str();
 }
 
-// The plan as key: value lines (conventions.md).
-std::vector<std::string> plan_lines(const RunSetup& s, std::size_t task_cells, int threads) {
+std::string joined(const std::vector<std::string>& words) {
+  std::string out;
+  for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
+// The plan as key: value lines (docs/conventions.md): the run's modules and task
+// types as the assembled engine holds them.
+std::vector<std::string> plan_lines(const RunSetup& s, const Simulation& sim,
+                                    std::size_t task_cells, int threads) {
+  const ParticleSet& p = sim.particle_set();
   std::vector<std::string> out;
   out.push_back("dimension: " + std::to_string(s.choice.dimension));
-  out.push_back("scheme: " + s.choice.scheme);
-  out.push_back("kernel: " + s.choice.kernel);
-  out.push_back("neighbours: " + number_text(s.neighbours));
-  out.push_back("eos: " + std::string(s.choice.eos.kind_name()));
-  out.push_back("modules: hydro");
-  std::string tasks;
-  for (const std::string& t :
-       engine_tasks::plan_types(scheme_needs_gradient_loop(s.choice.scheme),
-                                s.settings.time.limiter, s.settings.time.conservative_pairs))
-    tasks += (tasks.empty() ? "" : " ") + t;
-  out.push_back("tasks: " + tasks);
-  out.push_back("particles: " + std::to_string(s.ic.gas.size()));
+  if (p.size(Species::gas) > 0) {
+    out.push_back("scheme: " + s.choice.scheme);
+    out.push_back("kernel: " + s.choice.kernel);
+    out.push_back("neighbours: " + number_text(s.neighbours));
+    out.push_back("eos: " + std::string(s.choice.eos.kind_name()));
+  }
+  out.push_back("modules: " + joined(sim.plan_modules()));
+  out.push_back("tasks: " + joined(sim.plan_task_types()));
+  if (p.size(Species::dark_matter) == 0) {
+    out.push_back("particles: " + std::to_string(p.size(Species::gas)));
+  } else {
+    std::string counts;
+    for (Species sp : all_species())
+      if (p.size(sp) > 0)
+        counts += (counts.empty() ? "" : ", ") + std::to_string(p.size(sp)) + " " +
+                  std::string(species_info(sp).name);
+    out.push_back("particles: " + counts);
+  }
   out.push_back("cells: " + std::to_string(task_cells));
   out.push_back("threads: " + std::to_string(threads));
   return out;
@@ -78,6 +92,7 @@ UnitFactors unit_factors(const UnitSystem& u) {
 }
 
 std::vector<double> internal_energies(const ParticleData& gas, const EquationOfState& eos) {
+  if (gas.size() == 0) return {};
   std::vector<double> u(gas.size());
   const double* rho = gas.column(Field::density);
   const double* A = gas.column(Field::entropy);
@@ -103,11 +118,12 @@ int effective_threads(int requested) {
 int command_check(const Parameters& params, const RunOptions& options) {
   RunSetup s = make_run_setup(params, options);
   // Build the space once to count the task cells; no task runs.
-  ParticleData copy = s.ic.gas;
+  ParticleSet copy = s.ic.particles();
   Space space;
   space.rebuild(copy, s.ic.box, s.settings.space);
+  const auto sim = make_simulation(s.choice, s.ic.particles(), s.ic.box, s.settings);
   for (const std::string& line :
-       plan_lines(s, space.task_cells().size(), effective_threads(s.settings.threads)))
+       plan_lines(s, *sim, space.task_cells().size(), effective_threads(s.settings.threads)))
     std::cout << line << "\n";
   return 0;
 }
@@ -246,7 +262,12 @@ int command_run(const Parameters& params, const RunOptions& options) {
     s = make_restart_setup(params, options, dimension_given ? run_dimension(params) : ck.dimension,
                            ck.time_begin, ck.box);
     changed = check_checkpoint_matches(ck, checkpoint_source, params, s.choice);
-    sim = make_simulation(s.choice, ParticleData(), ck.box, s.settings);
+    // The engine is assembled for the checkpoint's species (their particles are read
+    // from it).
+    ParticleSet shell;
+    shell.gas().resize(ck.particles);
+    shell.dark_matter().resize(ck.dark_matter_particles);
+    sim = make_simulation(s.choice, std::move(shell), ck.box, s.settings);
     checkpoint.restore(*sim);
   } else {
     s = make_run_setup(params, options);
@@ -280,10 +301,10 @@ int command_run(const Parameters& params, const RunOptions& options) {
   }
   if (restarting) continue_statistics_file(ck, stats_name);
 
-  const std::size_t n = restarting ? sim->particles().size() : s.ic.gas.size();
   if (!restarting) {
-    sim = make_simulation(s.choice, std::move(s.ic.gas), s.ic.box, s.settings);
+    sim = make_simulation(s.choice, s.ic.particles(), s.ic.box, s.settings);
     s.ic.gas = ParticleData();
+    s.ic.dark_matter = ParticleData();
   }
   std::unique_ptr<TaskProfile> profile;
   if (!s.profile_file.empty()) {
@@ -299,17 +320,10 @@ int command_run(const Parameters& params, const RunOptions& options) {
   // From here on SIGINT/SIGTERM end the run with a checkpoint (at the first step boundary).
   const StopSignals signals;
   if (!restarting) sim->start(s.ic.thermal_column());
-  print_banner([&] {
-    RunSetup view;
-    view.choice = s.choice;
-    view.settings = s.settings;
-    view.neighbours = s.neighbours;
-    view.ic.gas = ParticleData(n, FieldSet{});
-    return plan_lines(view, sim->space().task_cells().size(), sim->threads());
-  }());
+  print_banner(plan_lines(s, *sim, sim->space().task_cells().size(), sim->threads()));
   if (restarting)
     spdlog::info("continuing from {} at step {}, t = {}", checkpoint_source, ck.step, ck.time);
-  const TaskNames names = engine_tasks::names();
+  const TaskNames names = sim->task_names();
   auto flush_profile = [&] {
     if (profile) profile->append_csv(s.profile_file, names);
   };
@@ -330,12 +344,13 @@ int command_run(const Parameters& params, const RunOptions& options) {
       ++next_snap;
   const std::string basename = params.get_string("Snapshots", "basename");
   auto write_snap = [&](double t) {
-    ParticleData state = sim->synchronised_state(t);
+    ParticleSet state = sim->synchronised_state(t);
     const Box& box = sim->box();
     if (box.periodic)
-      for (int d = 0; d < box.dimension; ++d)
-        for (std::size_t i = 0; i < state.size(); ++i)
-          state.at(Field::position, i, d) = box.wrap(state.at(Field::position, i, d), d);
+      for (Species sp : all_species())
+        for (int d = 0; d < box.dimension && state.size(sp) > 0; ++d)
+          for (std::size_t i = 0; i < state.size(sp); ++i)
+            state[sp].at(Field::position, i, d) = box.wrap(state[sp].at(Field::position, i, d), d);
     SnapshotMetadata meta;
     meta.subdir = subdir;
     meta.basename = basename;
@@ -346,7 +361,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
     meta.units = unit_factors(units);
     meta.parameters_yaml = params.used_parameters_yaml();
     meta.code = code_attributes(s);
-    const auto u = internal_energies(state, s.choice.eos);
+    const auto u = internal_energies(state.gas(), s.choice.eos);
     const auto path = write_snapshot(meta, state, u);
     spdlog::info("snapshot {} at t = {} -> {}", meta.number, t, path.string());
   };
@@ -356,11 +371,10 @@ int command_run(const Parameters& params, const RunOptions& options) {
   double next_stats = restarting ? ck.next_statistics : tl.time_begin;
   auto write_stats = [&](double t) {
     sim->drift_all_to(t);
-    const ParticleData& gas = sim->particles();
-    const auto u = internal_energies(gas, s.choice.eos);
+    const auto u = internal_energies(sim->particles(), s.choice.eos);
     std::array<double, 3> centre{};
     for (int d = 0; d < 3; ++d) centre[d] = 0.5 * sim->box().size[d];
-    stats.write(t, compute_statistics(gas, centre, u.data()));
+    stats.write(t, compute_statistics(sim->particle_set(), centre, u.data()));
   };
 
   const double checkpoint_seconds = params.get_double("Restarts", "delta_hours") * 3600.0;
@@ -373,6 +387,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
     info.scheme = s.choice.scheme;
     info.kernel = s.choice.kernel;
     info.particles = sim->particles().size();
+    info.dark_matter_particles = sim->particle_set().dark_matter().size();
     info.step = sim->steps_done();
     info.time = sim->time();
     info.time_begin = tl.time_begin;

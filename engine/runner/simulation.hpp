@@ -1,8 +1,8 @@
 // The engine behind one abstract interface: the run loop, `sphs check` and the
-// tests talk to a Simulation; the factory (make_simulation) picks the
-// instantiation Engine<Scheme<Dim, Kernel>> once at start-up. One virtual call
-// per step or per command, never per interaction (the task bodies are inside
-// the instantiation).
+// tests talk to a Simulation; the factory (make_simulation) assembles the driver
+// and its modules once at start-up (driver/driver.hpp). One virtual call per step
+// or per command here, one per task in the graph, never per interaction (the task
+// bodies of the hydro module are inside its instantiation).
 #pragma once
 
 #include <cstddef>
@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "driver/engine_settings.hpp"
 #include "hydro/loops.hpp"
 #include "io/initial_conditions.hpp"
 #include "particles/box.hpp"
-#include "particles/particle_data.hpp"
-#include "smoothing_length/smoothing_length.hpp"
+#include "particles/particle_set.hpp"
 #include "space/space.hpp"
 
 namespace sphs {
@@ -24,38 +24,9 @@ class StateReader;
 class StateWriter;
 class TaskGraph;
 class TaskProfile;
+class TimeLine;
 struct RunStatistics;
-
-// The integer time line (swift-notes.md 1.6, physics.md 7.3): integer time
-// ti in [0, ti_end], physical time t = time_begin + ti * time_base, a particle
-// on bin b has the step dt = dt_max / 2^b, i.e. 2^(max_bin - b) integer units.
-struct TimeLineSettings {
-  double time_begin = 0.0;
-  double time_end = 1.0;
-  double dt_min = 1e-10;
-  double dt_max = 1e-2;
-  bool limiter = true;          // Saitoh & Makino (TimeIntegration:limiter)
-  double limiter_factor = 4.0;  // Delta (TimeIntegration:limiter_factor)
-  int max_bin = 40;             // dt_max / 2^40 is the finest step
-  // C_acc of dt <= C_acc sqrt(H/|a|) (SPH:acceleration_criterion; 0 = off): needed once
-  // accelerations are not only hydrodynamic (physics.md 7.2).
-  double acceleration_criterion = 0.0;
-  // tau of the velocity damping v <- v exp(-dt/tau) applied in every kick (TimeIntegration:
-  // velocity_damping_time; 0 = off): removes the kinetic energy while a glass relaxes.
-  double velocity_damping_time = 0.0;
-  // Each pair is integrated on the shorter of its two particles' steps, so momentum and
-  // mass are conserved to round-off with individual steps (TimeIntegration:conservative_pairs;
-  // engine_impl.hpp "CONSERVATIVE PAIRS").
-  bool conservative_pairs = false;
-};
-
-struct EngineSettings {
-  SpaceSettings space;
-  SmoothingLengthSettings smoothing;
-  TimeLineSettings time;
-  int threads = 1;
-  bool drift_all = false;  // drift every cell every step (debugging, as SWIFT's --drift-all)
-};
+struct TaskNames;
 
 // What one step did (the per-step log line, conventions.md).
 struct StepReport {
@@ -73,7 +44,7 @@ class Simulation {
  public:
   virtual ~Simulation() = default;
 
-  // Start-up (issue 4; swift-notes 1.6 "Startup"): rebuild, density + ghost
+  // Start-up (as SWIFT's engine_init_particles): rebuild, density + ghost
   // (repeated with a rebuild while H outgrows the cells), the entropy column's u or P
   // -> A (ThermalColumn, io/initial_conditions.hpp), then the first force pass, time
   // steps and kick1.
@@ -88,25 +59,32 @@ class Simulation {
   virtual double next_time() const = 0;  // time the next step ends at
   virtual long long steps_done() const = 0;
 
-  // A copy of the particles with every field consistent at time t, which must
-  // lie in [time(), next_time()]: every particle is drifted to t, then density,
-  // H, [gradient] and forces are evaluated at those positions (on the copy, so
-  // the run itself is not perturbed beyond the drift).
-  virtual ParticleData synchronised_state(double t) = 0;
+  // A copy of the particles (every species) with every field consistent at time t,
+  // which must lie in [time(), next_time()]: every particle is drifted to t, then
+  // density, H, [gradient] and forces are evaluated at those positions (on the copy,
+  // so the run itself is not perturbed beyond the drift).
+  virtual ParticleSet synchronised_state(double t) = 0;
   // Drift every particle to t in [time(), next_time()] (statistics output).
   virtual void drift_all_to(double t) = 0;
   // Density (H iteration), [gradient], force for every particle at its current
   // position (no kicks): the start-up pass, and the tests against brute force.
   virtual void compute_hydro() = 0;
 
+  // The gas (PartType0), and every species.
   virtual ParticleData& particles() = 0;
   virtual const ParticleData& particles() const = 0;
+  virtual ParticleSet& particle_set() = 0;
+  virtual const ParticleSet& particle_set() const = 0;
   virtual const Space& space() const = 0;
   virtual const TaskGraph& graph() const = 0;
   virtual const Box& box() const = 0;
-  // The task type names the graph holds (sphs check "tasks:" line): drift density
-  // ghost [gradient extra_ghost] force kick1 kick2 timestep [limiter].
+  // The task types the graph holds, in step order (sphs check "tasks:" line), e.g.
+  // drift density ghost [gradient extra_ghost] force kick1 kick2 timestep [limiter].
   virtual std::vector<std::string> plan_task_types() const = 0;
+  // The modules of the run (sphs check "modules:" line), e.g. hydro dark_matter.
+  virtual std::vector<std::string> plan_modules() const = 0;
+  // The names of the graph's task types and subtypes (profiles).
+  virtual const TaskNames& task_names() const = 0;
   // Profiling: records every executed task into `profile` (nullptr: off).
   virtual void set_profile(TaskProfile* profile) = 0;
   // Write the graph (task table + edges, tasks/task_graph.hpp write_graph_csv) to
@@ -128,7 +106,7 @@ class Simulation {
   virtual void restore_state(StateReader& in) = 0;
   // Integer time line, for tests.
   virtual integertime_t ti_current() const = 0;
-  virtual const std::vector<integertime_t>& ti_end() const = 0;
+  virtual const TimeLine& time_line() const = 0;
 };
 
 }  // namespace sphs

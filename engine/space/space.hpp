@@ -1,8 +1,15 @@
-// The space: periodic or closed box, top-level grid, tree of cells, the
-// particles sorted so that every cell owns one contiguous range, and the
-// interaction lists of the task cells (swift-notes.md 1.1, 1.7).
+// The space: periodic or closed box, top-level grid, tree of cells shared by every
+// species, the particles of each species sorted so that every cell owns one
+// contiguous range of each, and the hydro interaction lists of the task cells
+// (docs/architecture.md "Space"; the cell structure of SWIFT, Schaller et al. 2016).
 //
-// Reach and validity. At a rebuild every cell c records
+// Canonical order. The tree depends only on the positions and the settings; inside
+// a block (a leaf) every species is sorted by particle id, cells are named by
+// their key (cell.hpp) and interaction lists are ordered by key. So the order of
+// every sum depends only on the particle set and the parameters, not on the order
+// the particles arrived in or on the history of earlier rebuilds.
+//
+// Reach and validity (gas). At a rebuild every cell c records
 //   h_limit(c)      = H_max(c) (1 + h_margin)
 //   drift_margin(c) = drift_fraction H_max(c)
 // and two cells A, B (B displaced by a periodic shift s) interact when the
@@ -26,7 +33,7 @@
 #include <vector>
 
 #include "particles/box.hpp"
-#include "particles/particle_data.hpp"
+#include "particles/particle_set.hpp"
 #include "space/cell.hpp"
 
 namespace sphs {
@@ -38,7 +45,8 @@ namespace sphs {
 
 struct SpaceSettings {
   int cell_split_size = 400;    // Scheduler:cell_split_size: task cells hold at most this many
-  int block_size = 16;          // blocks (pruning units inside a task) hold at most this many
+                                // particles of any one species
+  int block_size = 16;          // blocks (pruning units inside a task) hold at most this many gas
   double h_margin = 0.1;        // H may grow by this fraction of its block's H_max
   double drift_fraction = 0.1;  // particles may move this fraction of their block's H_max
   int max_top_cells = 64;       // per dimension
@@ -53,7 +61,7 @@ struct BlockPair {
   std::uint32_t a, b;
 };
 
-// One entry of a task cell's interaction list: cell cj (a task cell), seen
+// One entry of a task cell's (hydro) interaction list: cell cj (a task cell), seen
 // through the periodic shift (image of x_j is x_j + shift), and the block pairs
 // within reach, in a fixed order.
 struct Interaction {
@@ -64,13 +72,12 @@ struct Interaction {
 
 class Space {
  public:
-  // Wraps positions into a periodic box, builds the grid and tree, permutes the
-  // particles (stably) and builds the interaction lists (in parallel on the
-  // threads of the calling TBB arena; the lists do not depend on their number).
-  // Returns the permutation applied (new index k holds old index order[k]) so
-  // that callers reorder their own per-particle arrays.
-  std::vector<std::size_t> rebuild(ParticleData& particles, const Box& box,
-                                   const SpaceSettings& settings);
+  // Wraps positions into a periodic box, builds the grid and tree, reorders every
+  // species into canonical order (ParticleData::permute: every field that travels
+  // with its particle) and builds the interaction lists (in parallel on the threads
+  // of the calling TBB arena; the lists do not depend on their number). Records the
+  // gas positions in Field::rebuild_position (activated here).
+  void rebuild(ParticleSet& particles, const Box& box, const SpaceSettings& settings);
 
   const Box& box() const { return box_; }
   const SpaceSettings& settings() const { return settings_; }
@@ -80,10 +87,10 @@ class Space {
   Cell& cell(int c) { return cells_[static_cast<std::size_t>(c)]; }
   std::array<int, 3> top_dims() const { return top_dims_; }
   int top_count() const { return top_count_; }
-  // Cell ids of the task cells, in tree order.
+  // Cell ids of the task cells, in key (= particle) order.
   const std::vector<int>& task_cells() const { return task_cells_; }
   // Interaction list of the task cell with index t in task_cells(): self first,
-  // then the other entries ordered by (cj, shift).
+  // then the other entries ordered by (key of cj, shift).
   std::span<const Interaction> interactions(int t) const;
   std::span<const BlockPair> block_pairs(const Interaction& in) const {
     return {block_pairs_.data() + in.pairs_begin, in.pairs_end - in.pairs_begin};
@@ -97,39 +104,36 @@ class Space {
   std::size_t interaction_count() const { return interactions_.size(); }
   std::size_t block_pair_count() const { return block_pairs_.size(); }
 
-  // Rebuild criterion for one particle of a given block: moved further than the
-  // block's drift margin from its rebuild position, or H above the block's limit.
-  bool particle_exceeds_margin(const ParticleData& particles, std::size_t i,
-                               const Cell& block) const {
-    const double* x[3] = {particles.column(Field::position, 0),
-                          particles.column(Field::position, 1),
-                          particles.column(Field::position, 2)};
+  // Rebuild criterion for one gas particle of a given block: moved further than
+  // the block's drift margin from its rebuild position, or H above the block's limit.
+  bool particle_exceeds_margin(const ParticleData& gas, std::size_t i, const Cell& block) const {
     double d2 = 0.0;
     for (int d = 0; d < box_.dimension; ++d) {
-      const double dx = x[d][i] - x_rebuild_[d][i];
+      const double dx = gas.at(Field::position, i, d) - gas.at(Field::rebuild_position, i, d);
       d2 += dx * dx;
     }
     return d2 > block.drift_margin * block.drift_margin ||
-           particles.column(Field::smoothing_length)[i] > block.h_limit;
+           gas.at(Field::smoothing_length, i) > block.h_limit;
   }
-  // Any particle of task cell t past its margin.
-  bool task_cell_exceeds_margin(const ParticleData& particles, int t) const;
-  // The rebuild criterion over all particles.
-  bool needs_rebuild(const ParticleData& particles) const;
+  // Any gas particle of task cell t past its margin.
+  bool task_cell_exceeds_margin(const ParticleData& gas, int t) const;
+  // The rebuild criterion over all gas particles.
+  bool needs_rebuild(const ParticleData& gas) const;
 
   // Largest H at the last rebuild.
   double h_max() const { return h_max_; }
 
-  // Checkpoints (space_state.cpp): the space exactly as it is, tree, lists and
-  // rebuild positions, because the sums of a restarted run must run in the
-  // order the interrupted run would have used. restore_state checks the data
-  // against `particles` (the restored particle count); InputError if inconsistent.
+  // Checkpoints (space_state.cpp): the space exactly as it is, tree and lists (the
+  // rebuild positions are a particle field), because the sums of a restarted run
+  // must run in the order the interrupted run would have used until its next
+  // rebuild. restore_state checks the data against `particles` (the restored
+  // particle counts); InputError if inconsistent.
   void save_state(StateWriter& out) const;
-  void restore_state(StateReader& in, std::size_t particles);
+  void restore_state(StateReader& in, const ParticleSet& particles);
 
  private:
-  void split(const ParticleData& particles, int cell, std::vector<std::size_t>& order,
-             std::vector<std::size_t>& scratch, bool above_task_level);
+  struct Sorter;
+  void split(Sorter& sort, int cell, bool above_task_level, std::uint32_t& rank);
   bool cells_interact(const Cell& a, const Cell& b, const std::array<double, 3>& shift) const;
   void walk_task_cells(int a, int b, const std::array<double, 3>& shift,
                        std::vector<std::vector<Interaction>>& lists) const;
@@ -148,7 +152,7 @@ class Space {
   std::vector<BlockPair> block_pairs_;
   std::vector<int> blocks_;
   std::vector<std::uint32_t> block_offsets_;  // per task cell, size + 1
-  std::vector<double> x_rebuild_[3];
+  std::vector<ParticleRange> combined_;       // rebuild only: cells' ranges of all species
 };
 
 }  // namespace sphs

@@ -2,7 +2,9 @@
 //
 // The space is stored as it is rather than rebuilt on restart: a rebuild from
 // the current positions would give other cells and lists than the ones the
-// interrupted run keeps using until its next rebuild, hence sums in another
+// interrupted run keeps using until its next rebuild (the tree is canonical for
+// the positions it was built from, which are those of the last rebuild, not the
+// current ones), hence sums in another
 // order and results that differ in the last bits.
 #include <string>
 #include <type_traits>
@@ -20,8 +22,11 @@ namespace {
 // One list serves writing and reading, so the two cannot get out of step.
 template <class F>
 void cell_fields(F&& f) {
-  f([](Cell & c) -> auto& { return c.begin; });
-  f([](Cell & c) -> auto& { return c.end; });
+  for (std::size_t s = 0; s < species_count; ++s) {
+    f([s](Cell & c) -> auto& { return c.parts[s].begin; });
+    f([s](Cell & c) -> auto& { return c.parts[s].end; });
+  }
+  f([](Cell & c) -> auto& { return c.key; });
   for (int d = 0; d < 3; ++d) {
     f([d](Cell & c) -> auto& { return c.loc[static_cast<std::size_t>(d)]; });
     f([d](Cell & c) -> auto& { return c.width[static_cast<std::size_t>(d)]; });
@@ -39,10 +44,12 @@ void cell_fields(F&& f) {
     f([k](Cell & c) -> auto& { return c.children[static_cast<std::size_t>(k)]; });
   f([](Cell & c) -> auto& { return c.task_cell; });
   f([](Cell & c) -> auto& { return c.task_cell_id; });
-  f([](Cell & c) -> auto& { return c.ti_end_min; });
-  f([](Cell & c) -> auto& { return c.ti_end_max; });
-  f([](Cell & c) -> auto& { return c.bin_min; });
-  f([](Cell & c) -> auto& { return c.bin_max; });
+  for (std::size_t s = 0; s < species_count; ++s) {
+    f([s](Cell & c) -> auto& { return c.times[s].ti_end_min; });
+    f([s](Cell & c) -> auto& { return c.times[s].ti_end_max; });
+    f([s](Cell & c) -> auto& { return c.times[s].bin_min; });
+    f([s](Cell & c) -> auto& { return c.times[s].bin_max; });
+  }
 }
 
 template <class F>
@@ -125,10 +132,9 @@ void Space::save_state(StateWriter& out) const {
   write_columns(out, block_pairs_, [](auto f) { block_pair_fields(f); });
   out.vector(blocks_);
   out.vector(block_offsets_);
-  for (const auto& x : x_rebuild_) out.vector(x);
 }
 
-void Space::restore_state(StateReader& in, std::size_t particles) {
+void Space::restore_state(StateReader& in, const ParticleSet& particles) {
   in.expect_tag("space");
   box_ = read_box(in);
   settings_.cell_split_size = in.value<int>();
@@ -147,7 +153,6 @@ void Space::restore_state(StateReader& in, std::size_t particles) {
   read_columns(in, block_pairs_, [](auto f) { block_pair_fields(f); });
   blocks_ = in.vector<int>();
   block_offsets_ = in.vector<std::uint32_t>();
-  for (auto& x : x_rebuild_) x = in.vector<double>();
 
   // The checksum has passed by now; these checks keep a file written by
   // inconsistent code from turning into out-of-bounds reads.
@@ -155,8 +160,10 @@ void Space::restore_state(StateReader& in, std::size_t particles) {
     in.fail("inconsistent space in the restart data (top grid)");
   const std::size_t nc = cells_.size();
   for (const Cell& c : cells_) {
-    bool ok = c.begin <= c.end && c.end <= particles && c.child_count >= 0 && c.child_count <= 8 &&
-              c.parent < static_cast<int>(nc) && c.task_cell_id < static_cast<int>(nc);
+    bool ok = c.child_count >= 0 && c.child_count <= 8 && c.parent < static_cast<int>(nc) &&
+              c.task_cell_id < static_cast<int>(nc);
+    for (Species s : all_species())
+      ok = ok && c.range(s).begin <= c.range(s).end && c.range(s).end <= particles.size(s);
     for (int k = 0; ok && k < c.child_count; ++k)
       ok = c.children[static_cast<std::size_t>(k)] >= 0 &&
            c.children[static_cast<std::size_t>(k)] < static_cast<int>(nc);
@@ -172,9 +179,6 @@ void Space::restore_state(StateReader& in, std::size_t particles) {
       in.fail("inconsistent space in the restart data (interactions)");
   for (const BlockPair& p : block_pairs_)
     if (p.a >= nc || p.b >= nc) in.fail("inconsistent space in the restart data (block pairs)");
-  for (int d = 0; d < 3; ++d)
-    if (x_rebuild_[d].size() != (d < box_.dimension ? particles : 0))
-      in.fail("inconsistent space in the restart data (rebuild positions)");
 }
 
 }  // namespace sphs

@@ -1,10 +1,6 @@
 # examples/common/: analytic and reference solutions of the validation problems
-# (physics.md sections 8 and 10), pure functions without engine dependency.
-# Owner: validation. Used by the validation tests, the checker tool and, if the
-# scenes want them, the scene generators.
-if(TARGET sphs_solutions)
-  return()
-endif()
+# (docs/physics.md sections 8 and 10), pure functions without engine dependency.
+# Used by the validation tests and the checker tool.
 add_library(sphs_solutions STATIC
   riemann.cpp
   sedov.cpp

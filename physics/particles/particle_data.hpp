@@ -1,14 +1,13 @@
-// Struct-of-arrays storage for one particle type (gas, PartType0).
+// Struct-of-arrays storage for the particles of one species (particle_set.hpp
+// holds one per species).
 //
 // Real fields are blocks of doubles, component-major: column(f, c) is a
 // contiguous array of size() doubles; the few particle-major fields
-// (is_particle_major) are read through block(f) instead, block(f)[i * nc + c]. Integer bookkeeping
-// (ids, time bins, integer times) is always present. Only activated fields are allocated; asking
-// for an inactive one is a programming error caught by an assertion in debug
-// builds and by has() at module set-up.
-//
-// Milestone 2 adds more particle types (dark matter, stars) as further
-// ParticleData instances owned by the engine, never as global arrays.
+// (is_particle_major) are read through block(f) instead, block(f)[i * nc + c].
+// Integer fields (ids, time bins, integer times) are read through ints(f) /
+// bytes(f) or the named accessors below. Only activated fields are allocated;
+// asking for an inactive one is a programming error caught by an assertion in
+// debug builds and by has() at module set-up.
 #pragma once
 
 #include <algorithm>
@@ -29,8 +28,9 @@ using time_bin_t = std::int8_t;
 
 class ParticleData {
  public:
-  ParticleData() = default;
+  ParticleData() { activate(time_line_fields()); }
   explicit ParticleData(std::size_t n, const FieldSet& fields = core_fields()) {
+    activate(time_line_fields());
     activate(fields);
     resize(n);
   }
@@ -41,14 +41,27 @@ class ParticleData {
   void activate(const FieldSet& fields) {
     for (std::size_t f = 0; f < field_count; ++f) {
       const Field field = static_cast<Field>(f);
-      if (fields.contains(field) && !active_.contains(field)) {
-        active_.add(field);
-        real_[f].assign(count_ * components_of(field), 0.0);
+      if (!fields.contains(field) || active_.contains(field)) continue;
+      active_.add(field);
+      const std::size_t values = count_ * static_cast<std::size_t>(components_of(field));
+      switch (kind_of(field)) {
+        case FieldKind::real:
+          real_[f].assign(values, 0.0);
+          break;
+        case FieldKind::int64:
+          int64_[f].assign(values, 0);
+          break;
+        case FieldKind::int8:
+          int8_[f].assign(values, 0);
+          break;
       }
+      if (has_tag(field, acceleration_term)) acceleration_terms_.push_back(field);
     }
   }
   bool has(Field f) const { return active_.contains(f); }
   const FieldSet& active_fields() const { return active_; }
+  // The active fields tagged acceleration_term, in table order (the kick sums them).
+  const std::vector<Field>& acceleration_terms() const { return acceleration_terms_; }
 
   // Change the particle count; existing values are kept (component-major
   // layout is re-laid out), new entries are zero.
@@ -56,35 +69,33 @@ class ParticleData {
     for (std::size_t f = 0; f < field_count; ++f) {
       const Field field = static_cast<Field>(f);
       if (!active_.contains(field)) continue;
-      const int nc = components_of(field);
-      std::vector<double> fresh(n * nc, 0.0);
-      const std::size_t keep = n < count_ ? n : count_;
-      if (is_particle_major(field)) {
-        std::copy(real_[f].begin(), real_[f].begin() + keep * nc, fresh.begin());
-      } else {
-        for (int c = 0; c < nc; ++c)
-          for (std::size_t i = 0; i < keep; ++i) fresh[c * n + i] = real_[f][c * count_ + i];
+      switch (kind_of(field)) {
+        case FieldKind::real:
+          resize_values(real_[f], field, n);
+          break;
+        case FieldKind::int64:
+          resize_values(int64_[f], field, n);
+          break;
+        case FieldKind::int8:
+          resize_values(int8_[f], field, n);
+          break;
       }
-      real_[f].swap(fresh);
     }
-    id_.resize(n, 0);
-    time_bin_.resize(n, 0);
-    ti_begin_.resize(n, 0);
-    ti_drift_.resize(n, 0);
-    wakeup_.resize(n, 0);
     count_ = n;
   }
 
-  // Contiguous component c of a component-major field f.
+  // Contiguous component c of a component-major real field f.
   double* column(Field f, int c = 0) {
-    assert(has(f) && c < components_of(f) && !is_particle_major(f));
+    assert(has(f) && c < components_of(f) && !is_particle_major(f) &&
+           kind_of(f) == FieldKind::real);
     return real_[static_cast<std::size_t>(f)].data() + static_cast<std::size_t>(c) * count_;
   }
   const double* column(Field f, int c = 0) const {
-    assert(has(f) && c < components_of(f) && !is_particle_major(f));
+    assert(has(f) && c < components_of(f) && !is_particle_major(f) &&
+           kind_of(f) == FieldKind::real);
     return real_[static_cast<std::size_t>(f)].data() + static_cast<std::size_t>(c) * count_;
   }
-  // All components of a particle-major field f: block(f)[i * components_of(f) + c].
+  // All components of a particle-major real field f: block(f)[i * components_of(f) + c].
   double* block(Field f) {
     assert(has(f) && is_particle_major(f));
     return real_[static_cast<std::size_t>(f)].data();
@@ -93,65 +104,102 @@ class ParticleData {
     assert(has(f) && is_particle_major(f));
     return real_[static_cast<std::size_t>(f)].data();
   }
-  // Convenience for one value.
+  // Integer fields (one component).
+  std::int64_t* ints(Field f) {
+    assert(has(f) && kind_of(f) == FieldKind::int64);
+    return int64_[static_cast<std::size_t>(f)].data();
+  }
+  const std::int64_t* ints(Field f) const {
+    assert(has(f) && kind_of(f) == FieldKind::int64);
+    return int64_[static_cast<std::size_t>(f)].data();
+  }
+  std::int8_t* bytes(Field f) {
+    assert(has(f) && kind_of(f) == FieldKind::int8);
+    return int8_[static_cast<std::size_t>(f)].data();
+  }
+  const std::int8_t* bytes(Field f) const {
+    assert(has(f) && kind_of(f) == FieldKind::int8);
+    return int8_[static_cast<std::size_t>(f)].data();
+  }
+  // Convenience for one value of a real field.
   double& at(Field f, std::size_t i, int c = 0) { return column(f, c)[i]; }
   double at(Field f, std::size_t i, int c = 0) const { return column(f, c)[i]; }
 
-  // Bookkeeping arrays, always present.
-  std::int64_t* id() { return id_.data(); }
-  const std::int64_t* id() const { return id_.data(); }
-  time_bin_t* time_bin() { return time_bin_.data(); }
-  const time_bin_t* time_bin() const { return time_bin_.data(); }
-  integertime_t* ti_begin() { return ti_begin_.data(); }  // start of the current step
-  const integertime_t* ti_begin() const { return ti_begin_.data(); }
-  integertime_t* ti_drift() { return ti_drift_.data(); }  // time the positions refer to
-  const integertime_t* ti_drift() const { return ti_drift_.data(); }
-  std::int8_t* wakeup() { return wakeup_.data(); }  // Saitoh & Makino limiter flag
-  const std::int8_t* wakeup() const { return wakeup_.data(); }
+  // The time line and identity, present in every species (time_line_fields).
+  std::int64_t* id() { return ints(Field::id); }
+  const std::int64_t* id() const { return ints(Field::id); }
+  time_bin_t* time_bin() { return bytes(Field::time_bin); }
+  const time_bin_t* time_bin() const { return bytes(Field::time_bin); }
+  integertime_t* ti_begin() { return ints(Field::ti_begin); }  // start of the current step
+  const integertime_t* ti_begin() const { return ints(Field::ti_begin); }
+  integertime_t* ti_end() { return ints(Field::ti_end); }  // end of the current step
+  const integertime_t* ti_end() const { return ints(Field::ti_end); }
+  integertime_t* ti_drift() { return ints(Field::ti_drift); }  // time the positions refer to
+  const integertime_t* ti_drift() const { return ints(Field::ti_drift); }
+  std::int8_t* wakeup() { return bytes(Field::wakeup); }  // Saitoh & Makino limiter flag
+  const std::int8_t* wakeup() const { return bytes(Field::wakeup); }
 
-  // Reorder every active field so that new index k holds old index order[k]
-  // (the space's cell sort). The permutation is applied stably and completely.
+  // Reorder every active field that travels with its particle (not the transient
+  // ones) so that new index k holds old index order[k] (the space's cell sort).
   void permute(const std::vector<std::size_t>& order) {
     assert(order.size() == count_);
     std::vector<double> scratch(count_);
     for (std::size_t f = 0; f < field_count; ++f) {
       const Field field = static_cast<Field>(f);
-      if (!active_.contains(field)) continue;
-      if (is_particle_major(field)) {
-        permute_rows(real_[f], static_cast<std::size_t>(components_of(field)), order);
-        continue;
-      }
-      for (int c = 0; c < components_of(field); ++c) {
-        double* col = column(field, c);
-        for (std::size_t k = 0; k < count_; ++k) scratch[k] = col[order[k]];
-        for (std::size_t k = 0; k < count_; ++k) col[k] = scratch[k];
+      if (!active_.contains(field) || !has_tag(field, travels)) continue;
+      const auto width = static_cast<std::size_t>(components_of(field));
+      switch (kind_of(field)) {
+        case FieldKind::real:
+          if (is_particle_major(field)) {
+            permute_rows(real_[f], width, order);
+            break;
+          }
+          for (std::size_t c = 0; c < width; ++c) {
+            double* col = real_[f].data() + c * count_;
+            for (std::size_t k = 0; k < count_; ++k) scratch[k] = col[order[k]];
+            std::copy(scratch.begin(), scratch.end(), col);
+          }
+          break;
+        case FieldKind::int64:
+          permute_rows(int64_[f], width, order);
+          break;
+        case FieldKind::int8:
+          permute_rows(int8_[f], width, order);
+          break;
       }
     }
-    permute_rows(id_, 1, order);
-    permute_rows(time_bin_, 1, order);
-    permute_rows(ti_begin_, 1, order);
-    permute_rows(ti_drift_, 1, order);
-    permute_rows(wakeup_, 1, order);
   }
 
   // Bytes actually allocated for particle fields (benchmarks report bytes/particle).
   std::size_t bytes() const {
     std::size_t total = 0;
-    for (const auto& v : real_) total += v.size() * sizeof(double);
-    total += id_.size() * sizeof(std::int64_t) + ti_begin_.size() * sizeof(integertime_t) +
-             ti_drift_.size() * sizeof(integertime_t) + time_bin_.size() + wakeup_.size();
+    for (std::size_t f = 0; f < field_count; ++f)
+      total += real_[f].size() * sizeof(double) + int64_[f].size() * sizeof(std::int64_t) +
+               int8_[f].size();
     return total;
   }
 
  private:
+  template <class T>
+  void resize_values(std::vector<T>& v, Field field, std::size_t n) const {
+    const auto nc = static_cast<std::size_t>(components_of(field));
+    std::vector<T> fresh(n * nc, T{});
+    const std::size_t keep = std::min(n, count_);
+    if (is_particle_major(field) || nc == 1) {
+      std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(keep * nc), fresh.begin());
+    } else {
+      for (std::size_t c = 0; c < nc; ++c)
+        for (std::size_t i = 0; i < keep; ++i) fresh[c * n + i] = v[c * count_ + i];
+    }
+    v.swap(fresh);
+  }
+
   std::size_t count_ = 0;
   FieldSet active_{};
+  std::vector<Field> acceleration_terms_;
   std::vector<double> real_[field_count];
-  std::vector<std::int64_t> id_;
-  std::vector<time_bin_t> time_bin_;
-  std::vector<integertime_t> ti_begin_;
-  std::vector<integertime_t> ti_drift_;
-  std::vector<std::int8_t> wakeup_;
+  std::vector<std::int64_t> int64_[field_count];
+  std::vector<std::int8_t> int8_[field_count];
 };
 
 }  // namespace sphs

@@ -17,10 +17,14 @@
 //               predicted values in kick2 only).
 //   drift(dt):  x += v_full dt                      (positions move with the full velocity)
 //               v += a dt,  A += dA/dt dt           (prediction for inactive neighbours)
-//               H *= exp((dH/dt / H) dt)            (SWIFT's exponential form: H stays > 0)
-//               rho *= exp(-nu (dH/dt / H) dt)      (rho ~ H^-nu at fixed neighbour number)
-// Pressure and sound speed are NOT recomputed here: that is the scheme's
-// drift_extra (OSPH/SPHS pressure is not EoS(rho, A) of the standard density).
+// H and rho of an inactive particle are not predicted (SWIFT and GADGET extrapolate
+// them with dH/dt = H div v / nu): they stay those of its last density loop
+// (docs/physics-decisions.md "Drift of H and rho"). Pressure and sound speed are
+// NOT recomputed here either: that is the scheme's drift_extra (OSPH/SPHS pressure
+// is not EoS(rho, A) of the standard density).
+// The acceleration a is the sum of the particle's acceleration terms (the fields
+// tagged acceleration_term: hydro now, gravity's tree and mesh terms later), so a
+// module adds a force by adding a field, not by editing the kick.
 // Alpha is the scheme's kick_extra; the multimass mass is kicked and predicted here (below).
 //
 // Entropy floor in the kick (decision, as SWIFT Gadget2 hydro_kick_extra): an
@@ -53,6 +57,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "particles/particle_data.hpp"
 
@@ -67,6 +72,26 @@ inline double acceleration_norm(const ParticleData& p, std::size_t i) {
     s += a * a;
   }
   return std::sqrt(s);
+}
+
+// Component d of the acceleration the kick integrates: the sum of i's acceleration
+// terms in table order (one term: that term exactly). 0 without any (dark matter
+// without gravity).
+inline double kick_acceleration(const ParticleData& p, std::size_t i, int d) {
+  const std::vector<Field>& terms = p.acceleration_terms();
+  if (terms.empty()) return 0.0;
+  double a = p.at(terms[0], i, d);
+  for (std::size_t k = 1; k < terms.size(); ++k) a += p.at(terms[k], i, d);
+  return a;
+}
+
+// The terms other than the hydrodynamic one (multimass: the hydro part of the
+// momentum rate is Field::momentum_rate).
+inline double other_acceleration(const ParticleData& p, std::size_t i, int d) {
+  double a = 0.0;
+  for (const Field f : p.acceleration_terms())
+    if (f != Field::acceleration) a += p.at(f, i, d);
+  return a;
 }
 
 // Which half of the KDK step a kick is (see the header comment).
@@ -113,10 +138,12 @@ inline double kick_velocity(double v, double m, double dp, double dm) {
 // bit those of v + a dt.
 inline double kicked_velocity(const ParticleData& p, Field m_field, std::size_t i, int d, double v,
                               double dt) {
-  if (p.has(Field::mass_full) && p.at(Field::mass_rate, i) != 0.0)
-    return kick_velocity(v, p.at(m_field, i), p.at(Field::momentum_rate, i, d) * dt,
-                         p.at(Field::mass_rate, i) * dt);
-  return kick_velocity(v, 1.0, p.at(Field::acceleration, i, d) * dt, 0.0);
+  if (p.has(Field::mass_full) && p.at(Field::mass_rate, i) != 0.0) {
+    double dp_dt = p.at(Field::momentum_rate, i, d);
+    if (p.acceleration_terms().size() > 1) dp_dt += p.at(m_field, i) * other_acceleration(p, i, d);
+    return kick_velocity(v, p.at(m_field, i), dp_dt * dt, p.at(Field::mass_rate, i) * dt);
+  }
+  return kick_velocity(v, 1.0, kick_acceleration(p, i, d) * dt, 0.0);
 }
 
 // A' from A, dA = dA/dt dt and f = m/m' (conserved m A; floor on it, header comment).
@@ -220,10 +247,6 @@ inline void drift_core(ParticleData& p, std::size_t i, double dt) {
   double& A = p.at(Field::entropy, i);
   A = kick_entropy(A, p.at(Field::entropy_rate, i) * dt, f);  // same floor as the kick
   if (p.has(Field::mass_full)) p.at(Field::mass, i) += p.at(Field::mass_rate, i) * dt;
-  double& H = p.at(Field::smoothing_length, i);
-  const double w = p.at(Field::smoothing_length_rate, i) / H * dt;
-  H *= std::exp(w);
-  p.at(Field::density, i) *= std::exp(-Dim * w);
 }
 
 // Initialise the KDK state from the predicted values (start of a run, after

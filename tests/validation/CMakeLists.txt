@@ -1,15 +1,9 @@
-# tests/validation/: the validation suite (owner: validation).
+# tests/validation/: the validation suite.
 #  - sphs_validation_solution_tests: unit tests of the analytic solutions in
 #    examples/common (quick, part of the default run, no label).
 #  - sphs_add_validation_run(): runs of the examples against their solutions,
 #    labelled `validation`; only defined when the sphs executable exists and
 #    SPHS_VALIDATION_RUNS is ON (the default; select them with ctest -L validation).
-if(NOT TARGET sphs_solutions)
-  # The solutions library lives with the examples; build it here when the top
-  # level does not add examples/ itself.
-  add_subdirectory(${PROJECT_SOURCE_DIR}/examples/common ${CMAKE_BINARY_DIR}/examples/common)
-endif()
-
 add_executable(sphs_validation_solution_tests
   test_riemann.cpp
   test_sedov.cpp
@@ -26,14 +20,11 @@ target_link_libraries(sphs_validate PRIVATE sphs_solutions HDF5::HDF5)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/ValidationRuns.cmake)
 
-# The validation scenes through the registry of engine/scene (skipped one by
-# one until the scene is listed in engine/scene/scene_list.cmake).
-if(TARGET sphs_scene)
-  add_executable(sphs_validation_scene_tests test_scenes.cpp)
-  target_link_libraries(sphs_validation_scene_tests PRIVATE sphs_scene sphs_solutions GTest::gtest
-                        GTest::gtest_main)
-  gtest_discover_tests(sphs_validation_scene_tests DISCOVERY_TIMEOUT 60)
-endif()
+# The validation scenes through the registry of engine/scene.
+add_executable(sphs_validation_scene_tests test_scenes.cpp)
+target_link_libraries(sphs_validation_scene_tests PRIVATE sphs_scene sphs_solutions GTest::gtest
+                      GTest::gtest_main)
+gtest_discover_tests(sphs_validation_scene_tests DISCOVERY_TIMEOUT 60)
 
 # --- the runs of issue 5 (label validation: not in the default test run) ---
 set(check $<TARGET_FILE:sphs_validate>)

@@ -30,27 +30,12 @@
 #include "hydro/common/monaghan_viscosity.hpp"
 #include "hydro/common/weighted_density.hpp"
 #include "hydro/loops.hpp"
+#include "hydro/osph/osph_parameters.hpp"
 #include "kernels/kernel.hpp"
 #include "particles/particle_data.hpp"
 #include "timestep/timestep.hpp"
 
 namespace sphs {
-
-struct OsphParameters {
-  // Weighted density of physics.md 3.4 (the OSPH cure of the local mixing
-  // instability); false = standard density 3.1 (for comparisons).
-  bool weighted_density = true;
-  // Viscosity: as ClassicParameters (physics.md 9).
-  double alpha = 0.8;
-  bool time_dependent_alpha = false;
-  double alpha_min = 0.1;
-  double alpha_max = 2.0;
-  double alpha_decay = 0.2;  // ell of tau = H / (ell c)
-  double beta = 3.0;
-  bool balsara = true;
-  double balsara_epsilon = 1e-4;
-  double cfl = 0.2;  // physics.md 7.2
-};
 
 template <int Dim, class K>
 class OsphScheme {
