@@ -3,6 +3,8 @@ add_library(sphs_tasks STATIC
   task_graph.cpp
   task_profile.cpp
   scheduler.cpp
+  completion.cpp
+  pending_events.cpp
   replay.cpp
 )
 target_include_directories(sphs_tasks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

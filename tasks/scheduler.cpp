@@ -2,6 +2,7 @@
 
 #include <oneapi/tbb/global_control.h>
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 
@@ -67,12 +68,27 @@ void Scheduler::prepare(TaskGraph& graph, TaskProfile* profile) {
     ts.by_kind.assign(kinds, TaskTypeStatistics{});
     ts.ready.clear();
     ts.pass.clear();
+    ts.ended.clear();
+    ts.completions.clear();
     ts.records = profile ? &profile->thread_buffer(static_cast<int>(i)) : nullptr;
     // Grow the record buffers here rather than inside the timed task loop (a reallocation of
     // 10^5 records would show up as a scheduler hiccup); twice the fair share covers imbalance.
     if (ts.records)
       ts.records->reserve(ts.records->size() + 2 * graph.size() / state_.size() + 256);
   }
+}
+
+void Scheduler::hand_over_completions(TaskProfile* profile) {
+  if (!profile) return;
+  auto& all = profile->completions_;
+  const std::size_t first = all.size();
+  for (ThreadState& ts : state_) {
+    all.insert(all.end(), ts.completions.begin(), ts.completions.end());
+    ts.completions.clear();
+  }
+  std::sort(
+      all.begin() + static_cast<std::ptrdiff_t>(first), all.end(),
+      [](const CompletionRecord& a, const CompletionRecord& b) { return a.end_ns < b.end_ns; });
 }
 
 RunStatistics Scheduler::collect(const TaskGraph& graph, std::int64_t wall_ns,
@@ -94,6 +110,8 @@ RunStatistics Scheduler::collect(const TaskGraph& graph, std::int64_t wall_ns,
     for (std::size_t k = 0; k < r.by_kind.size(); ++k) {
       r.by_kind[k].count += ts.by_kind[k].count;
       r.by_kind[k].total_ns += ts.by_kind[k].total_ns;
+      r.by_kind[k].pending += ts.by_kind[k].pending;
+      r.by_kind[k].pending_ns += ts.by_kind[k].pending_ns;
     }
   }
   return r;

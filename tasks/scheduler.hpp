@@ -30,6 +30,20 @@
 // state; the graph is then marked dirty and the next run resets all counters first.
 //
 // Thread index: tbb::this_task_arena::current_thread_index(), in [0, threads).
+//
+// Asynchronous tasks (completion.hpp): a body returning sphs::Completion may, for types marked
+// TaskNames::asynchronous, return a pending one; the task then stays incomplete, without a
+// thread, until its event ends, and only then are its successors released (by the thread that
+// saw the end, as if it had just run the task). Events are kept in a side table
+// (pending_events.hpp, which also says when they are tested and how the idle wait backs off);
+// a signalled end is noticed at the next task boundary of any thread, or at once if the run has
+// nothing else to do. run() returns when every task has completed, pending ones included.
+// Cancellation: when a body (or an event, with its error) throws, no more tasks start, each
+// pending event is asked once to end early (the cancel callable of Completion::polled,
+// CompletionHandle::cancel_requested()), and run() waits for all of them to end before it
+// re-throws: their work may write to memory that the caller frees once run() returns (an MPI
+// receive buffer, the data being written), so they are never abandoned. Bodies returning void
+// compile to exactly the loop they had before asynchronous tasks existed.
 #pragma once
 
 #include <oneapi/tbb/info.h>
@@ -38,11 +52,15 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
+#include "completion.hpp"
+#include "pending_events.hpp"
 #include "task_graph.hpp"
 #include "task_profile.hpp"
 
@@ -125,10 +143,12 @@ class Scheduler {
 
   // Runs every non-skipped task of `graph` once, calling body(const Task&, int thread) on the
   // arena's threads; body must be safe to call concurrently for tasks that have no path between
-  // them. Skipped tasks complete without the body and still order their predecessors before
-  // their successors. If a body throws, the remaining tasks are cancelled and the first
-  // exception is re-thrown here (the graph stays usable). If `profile` is given, one record
-  // per executed task is added to it, with profile->step() as step.
+  // them. body returns void, or sphs::Completion when some task types are asynchronous (see
+  // "Asynchronous tasks" above). Skipped tasks complete without the body and still order their
+  // predecessors before their successors. If a body throws, the remaining tasks are cancelled
+  // and the first exception is re-thrown here (the graph stays usable). If `profile` is given,
+  // one record per executed task is added to it, with profile->step() as step (and one
+  // CompletionRecord per task that was pending).
   // A body may itself use TBB parallelism (parallel_for ...); its thread may then pick up other
   // tasks of this graph while it waits, which is safe but makes their times overlap in the
   // statistics.
@@ -154,6 +174,8 @@ class Scheduler {
     std::vector<TaskId> ready;  // successors made ready by the task just finished
     std::vector<TaskId> pass;   // skipped tasks whose successors are still to be released
     std::vector<TaskRecord>* records = nullptr;
+    std::vector<completion_detail::Pending> ended;  // events this thread saw end, to finish
+    std::vector<CompletionRecord> completions;      // profiled runs: the ends this thread saw
   };
 
   template <class Body>
@@ -161,11 +183,17 @@ class Scheduler {
 
   void prepare(TaskGraph& graph, TaskProfile* profile);
   RunStatistics collect(const TaskGraph& graph, std::int64_t wall_ns, std::int64_t setup_ns) const;
+  void hand_over_completions(TaskProfile* profile);
+  static std::unique_ptr<completion_detail::Event> take_event(Completion& c) {
+    return std::move(c.event_);
+  }
 
   int threads_;
   tbb::task_arena* arena_;  // shared, never destroyed
   std::vector<ThreadState> state_;
   std::vector<TaskId> ready_roots_;
+  // Created by the first run whose body returns Completion; empty between runs.
+  std::unique_ptr<completion_detail::PendingEvents> events_;
 };
 
 // Convenience: a one-off scheduler (cheap: arenas are shared; per-thread buffers are not).
@@ -181,9 +209,17 @@ RunStatistics run_tasks(TaskGraph& graph, Body&& body, int threads,
 
 template <class Body>
 class Scheduler::Execution {
+  using Result = std::invoke_result_t<Body&, const Task&, int>;
+  struct NoResult {};
+
  public:
+  static constexpr bool kAsync = std::is_same_v<Result, Completion>;
+  static_assert(kAsync || std::is_void_v<Result>, "a task body returns void or sphs::Completion");
+
   Execution(Scheduler& s, TaskGraph& g, Body& body, TaskProfile* profile, tbb::task_group& group)
       : s_(s),
+        graph_(g),
+        events_(s.events_.get()),
         tasks_(g.tasks_.data()),
         succ_begin_(g.succ_begin_.data()),
         succ_(g.succ_.data()),
@@ -192,6 +228,7 @@ class Scheduler::Execution {
         body_(body),
         group_(group),
         subtype_count_(static_cast<int>(g.names_.subtypes.size())),
+        profiled_(profile != nullptr),
         step_(profile ? profile->step() : 0),
         run_(profile ? profile->runs_++ : 0),
         epoch_ns_(profile ? profile->epoch_ns() : 0) {}
@@ -233,8 +270,12 @@ class Scheduler::Execution {
       const Task& task = tasks_[t];
       const std::int64_t start = steady_ns();
       ts.overhead_ns += start - mark;
+      [[maybe_unused]] std::conditional_t<kAsync, Completion, NoResult> result;
       try {
-        body_(task, thread);
+        if constexpr (kAsync)
+          result = body_(task, thread);
+        else
+          body_(task, thread);
       } catch (...) {
         cancelled_.store(true, std::memory_order_relaxed);
         throw;  // captured by the task_group, re-thrown by wait() in run()
@@ -252,7 +293,15 @@ class Scheduler::Execution {
       mark = end;
 
       ts.ready.clear();
-      release_successors(t, ts);
+      if constexpr (kAsync) {
+        if (result.pending())
+          defer(t, result, end, ts);
+        else
+          release_successors(t, ts);
+        if (events_->due(end)) test_events(ts, /*wait_turn=*/false);
+      } else {
+        release_successors(t, ts);
+      }
       if (ts.ready.empty()) break;
       t = take_best_and_spawn_rest(ts.ready);
     }
@@ -272,9 +321,106 @@ class Scheduler::Execution {
       execute_chain(ready[i]);
   }
 
+  // The thread that called run(), in the arena: waits for the spawned work; while events are
+  // pending, tests them (backing off when none ends) and spawns the tasks they release; after
+  // a cancellation, asks the pending events once to end early and still waits for each.
+  // Re-throws the first exception (of a body or an event) once every task has completed.
+  void wait_all(ThreadState& ts) {
+    std::exception_ptr error;
+    bool cancel_sent = false;
+    completion_detail::PendingEvents::Backoff backoff;
+    for (;;) {
+      try {
+        group_.wait();
+      } catch (...) {
+        if (!error) error = std::current_exception();
+        cancelled_.store(true, std::memory_order_relaxed);
+      }
+      scheduler_detail::joined(group_);
+      if (events_->size() == 0) break;
+      if (cancelled_.load(std::memory_order_relaxed) && !cancel_sent) {
+        events_->cancel();
+        cancel_sent = true;
+      }
+      ts.ready.clear();
+      bool ended = true;
+      try {
+        ended = test_events(ts, /*wait_turn=*/true);
+      } catch (...) {
+        if (!error) error = std::current_exception();
+      }
+      if (!ended) {
+        events_->idle_wait(backoff);
+        continue;
+      }
+      backoff = {};
+      if (cancelled_.load(std::memory_order_relaxed)) continue;
+      // Lowest priority first, so that the LIFO deque of whichever thread runs them pops the
+      // best one first.
+      std::sort(ts.ready.begin(), ts.ready.end(),
+                [this](TaskId a, TaskId b) { return tasks_[a].priority < tasks_[b].priority; });
+      for (TaskId r : ts.ready) scheduler_detail::spawn(group_, [this, r] { execute_chain(r); });
+    }
+    if (error) std::rethrow_exception(error);
+  }
+
   std::atomic<bool> cancelled_{false};
 
  private:
+  // t's body started work that ends later: its successors wait for the event, in the table.
+  void defer(TaskId t, Completion& result, std::int64_t body_end, ThreadState& ts) {
+    const Task& task = tasks_[t];
+    if (!graph_.names_.is_asynchronous(task.type)) {
+      cancelled_.store(true, std::memory_order_relaxed);
+      throw TaskGraphError("Scheduler::run: the body of " + graph_.describe(t) +
+                           " returned a pending Completion, but its type is not marked"
+                           " TaskNames::asynchronous");
+    }
+    completion_detail::Pending p;
+    p.event = take_event(result);
+    p.task = t;
+    p.kind = task.type * subtype_count_ + task.subtype;
+    p.body_end_ns = body_end;
+    if (events_->add(p)) {
+      ts.ended.clear();
+      ts.ended.push_back(std::move(p));
+      finish_ended(ts);
+    }
+  }
+
+  // One round over the pending events; true if any ended (their successors are in ts.ready).
+  bool test_events(ThreadState& ts, bool wait_turn) {
+    ts.ended.clear();
+    events_->test(ts.ended, wait_turn);
+    if (ts.ended.empty()) return false;
+    finish_ended(ts);
+    return true;
+  }
+
+  // Completes the tasks of ts.ended: statistics, profile, successors released into ts.ready
+  // (not in a cancelled run). The first error among them cancels the run and is thrown.
+  void finish_ended(ThreadState& ts) {
+    std::exception_ptr error;
+    for (completion_detail::Pending& p : ts.ended) {
+      auto& kind = ts.by_kind[static_cast<std::size_t>(p.kind)];
+      ++kind.pending;
+      kind.pending_ns += p.end_ns - p.body_end_ns;
+      if (profiled_)
+        ts.completions.push_back(
+            CompletionRecord{step_, p.body_end_ns - epoch_ns_, p.end_ns - epoch_ns_, p.task, run_});
+      if (p.error) {
+        if (!error) error = p.error;
+      } else if (!cancelled_.load(std::memory_order_relaxed)) {
+        release_successors(p.task, ts);
+      }
+    }
+    ts.ended.clear();
+    if (error) {
+      cancelled_.store(true, std::memory_order_relaxed);
+      std::rethrow_exception(error);
+    }
+  }
+
   void release_list(TaskId t, ThreadState& ts) {
     for (std::int32_t e = succ_begin_[t], end = succ_begin_[t + 1]; e < end; ++e) {
       const TaskId s = succ_[e];
@@ -298,6 +444,8 @@ class Scheduler::Execution {
   }
 
   Scheduler& s_;
+  const TaskGraph& graph_;
+  completion_detail::PendingEvents* events_;  // null unless kAsync
   const Task* tasks_;
   const std::int32_t* succ_begin_;
   const TaskId* succ_;
@@ -306,6 +454,7 @@ class Scheduler::Execution {
   Body& body_;
   tbb::task_group& group_;
   int subtype_count_;
+  bool profiled_;
   std::int64_t step_;
   std::int32_t run_;
   std::int64_t epoch_ns_;
@@ -318,6 +467,8 @@ RunStatistics Scheduler::run(TaskGraph& graph, Body&& body, TaskProfile* profile
   prepare(graph, profile);
   std::int64_t t_parallel = 0, t_joined = 0;
   using BodyType = std::remove_reference_t<Body>;
+  if constexpr (Execution<BodyType>::kAsync)
+    if (!events_) events_ = std::make_unique<completion_detail::PendingEvents>();
   try {
     arena_->execute([&] {
       tbb::task_group group;
@@ -340,19 +491,25 @@ RunStatistics Scheduler::run(TaskGraph& graph, Body&& body, TaskProfile* profile
         scheduler_detail::spawn(group, [&ex, this, grain] {
           ex.spawn_range(ready_roots_.data(), 0, ready_roots_.size(), grain);
         });
-      try {
-        group.wait();
-      } catch (...) {
+      if constexpr (Execution<BodyType>::kAsync) {
+        ex.wait_all(ts);
+      } else {
+        try {
+          group.wait();
+        } catch (...) {
+          scheduler_detail::joined(group);
+          throw;
+        }
         scheduler_detail::joined(group);
-        throw;
       }
-      scheduler_detail::joined(group);
       t_joined = steady_ns();
     });
   } catch (...) {
     graph.counters_dirty_ = true;
+    if constexpr (Execution<BodyType>::kAsync) hand_over_completions(profile);
     throw;
   }
+  if constexpr (Execution<BodyType>::kAsync) hand_over_completions(profile);
   const std::int64_t t1 = steady_ns();
   RunStatistics stats = collect(graph, t1 - t0, (t_parallel - t0) + (t1 - t_joined));
   if (stats.executed + stats.skipped != static_cast<std::int64_t>(graph.size())) {

@@ -17,6 +17,20 @@ std::string_view TaskNames::subtype(int s) const {
   return subtypes[static_cast<std::size_t>(s)];
 }
 
+std::uint8_t TaskNames::flags(int t) const {
+  if (t < 0 || static_cast<std::size_t>(t) >= type_flags.size()) return 0;
+  return type_flags[static_cast<std::size_t>(t)];
+}
+
+int TaskNames::add_type(std::string name, std::uint8_t flag_bits) {
+  types.push_back(std::move(name));
+  if (flag_bits != 0 || !type_flags.empty()) {
+    type_flags.resize(types.size(), 0);
+    type_flags.back() = flag_bits;
+  }
+  return static_cast<int>(types.size()) - 1;
+}
+
 TaskGraph::TaskGraph(TaskNames names) : names_(std::move(names)) {
   if (names_.subtypes.empty()) names_.subtypes.emplace_back("");
 }

@@ -43,12 +43,22 @@ class TaskGraphError : public std::logic_error {
 
 // Names of the task types and subtypes, indexed by the user's enums. By convention subtype 0
 // is the empty name "" (no subtype), as in the profile CSV of conventions.md.
+// Per-type flags let each module that registers types say how the scheduler treats them:
+// `asynchronous` types may return a pending Completion from their body (completion.hpp);
+// the scheduler rejects one from any other type (a body that forgot to wait is a bug).
 struct TaskNames {
+  static constexpr std::uint8_t asynchronous = 1;
+
   std::vector<std::string> types;
   std::vector<std::string> subtypes{""};
+  std::vector<std::uint8_t> type_flags{};  // per type; types past its end have no flags
 
   std::string_view type(int t) const;     // "?" when out of range
   std::string_view subtype(int s) const;  // "?" when out of range
+  std::uint8_t flags(int t) const;        // 0 when out of range
+  bool is_asynchronous(int t) const { return (flags(t) & asynchronous) != 0; }
+  // Appends a type (e.g. a module registering its own); returns its index.
+  int add_type(std::string name, std::uint8_t flag_bits = 0);
 };
 
 // One task as the body sees it. Kept small (48 bytes) because the scheduler reads it once per

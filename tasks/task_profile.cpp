@@ -41,6 +41,7 @@ std::vector<TaskRecord> TaskProfile::records() const {
 
 void TaskProfile::clear() {
   for (auto& v : per_thread_) v.clear();
+  completions_.clear();
 }
 
 void TaskProfile::write_csv(std::ostream& out, const TaskNames& names, bool header) const {
@@ -68,6 +69,8 @@ TaskTypeStatistics RunStatistics::of_type(int type) const {
     const auto& k = of(type, s);
     sum.count += k.count;
     sum.total_ns += k.total_ns;
+    sum.pending += k.pending;
+    sum.pending_ns += k.pending_ns;
   }
   return sum;
 }
@@ -116,6 +119,8 @@ void RunStatistics::merge(const RunStatistics& o) {
           auto& m = merged[static_cast<std::size_t>(t * ns + s)];
           m.count += r->of(t, s).count;
           m.total_ns += r->of(t, s).total_ns;
+          m.pending += r->of(t, s).pending;
+          m.pending_ns += r->of(t, s).pending_ns;
         }
     by_kind = std::move(merged);
     type_count = nt;
@@ -125,6 +130,8 @@ void RunStatistics::merge(const RunStatistics& o) {
   for (std::size_t i = 0; i < by_kind.size(); ++i) {
     by_kind[i].count += o.by_kind[i].count;
     by_kind[i].total_ns += o.by_kind[i].total_ns;
+    by_kind[i].pending += o.by_kind[i].pending;
+    by_kind[i].pending_ns += o.by_kind[i].pending_ns;
   }
 }
 
@@ -146,6 +153,12 @@ std::string RunStatistics::summary(const TaskNames& names) const {
                     static_cast<long long>(k.count), 1e-6 * static_cast<double>(k.total_ns),
                     1e-3 * static_cast<double>(k.total_ns) / static_cast<double>(k.count));
       out << line;
+      if (k.pending > 0) {
+        std::snprintf(line, sizeof line, "  %-20s %9lld pending, mean %.2f us to their end\n", "",
+                      static_cast<long long>(k.pending),
+                      1e-3 * static_cast<double>(k.pending_ns) / static_cast<double>(k.pending));
+        out << line;
+      }
     }
   out << "  thread   busy_ms  overhead_ms   idle_ms\n";
   for (std::size_t i = 0; i < busy_ns.size(); ++i) {

@@ -39,6 +39,16 @@ struct TaskRecord {
   std::int32_t run;  // index of the Scheduler::run() call on this profile (not in the CSV)
 };
 
+// An asynchronous task whose body returned a pending Completion (completion.hpp): its
+// TaskRecord's end_ns is when the body returned, this is when the scheduler saw the event end.
+struct CompletionRecord {
+  std::int64_t step;
+  std::int64_t body_end_ns;  // = the TaskRecord's end_ns
+  std::int64_t end_ns;       // relative to the profile's epoch, like the TaskRecord's times
+  TaskId task;
+  std::int32_t run;
+};
+
 // Per-thread record buffers, filled without locks (each thread writes only its own vector).
 class TaskProfile {
  public:
@@ -54,7 +64,10 @@ class TaskProfile {
   std::size_t size() const;  // number of records over all threads
   // All records, sorted by (step, start_ns, thread).
   std::vector<TaskRecord> records() const;
-  void clear();  // drops the records, keeps the epoch
+  void clear();  // drops the records (and completion records), keeps the epoch
+  // One per asynchronous task that did not complete in its body, in the order they ended (not
+  // written to the CSV, whose format is fixed).
+  const std::vector<CompletionRecord>& completions() const { return completions_; }
 
   // CSV with the header `step,type,subtype,ci,cj,thread,start_ns,end_ns`, one row per record.
   void write_csv(std::ostream& out, const TaskNames& names, bool header = true) const;
@@ -72,6 +85,7 @@ class TaskProfile {
   void ensure_threads(int threads);
 
   std::vector<std::vector<TaskRecord>> per_thread_;
+  std::vector<CompletionRecord> completions_;  // appended by Scheduler::run after the join
   std::int64_t epoch_ns_ = 0;
   std::int64_t step_ = 0;
   std::int32_t runs_ = 0;
@@ -80,6 +94,10 @@ class TaskProfile {
 struct TaskTypeStatistics {
   std::int64_t count = 0;     // executed tasks
   std::int64_t total_ns = 0;  // summed body time
+  // Asynchronous tasks whose body returned a pending Completion, and their summed time from the
+  // body's return to the end of the event being seen (time no thread spent on them).
+  std::int64_t pending = 0;
+  std::int64_t pending_ns = 0;
 };
 
 // Statistics of one run (or, after merge(), of several).
@@ -92,7 +110,8 @@ struct RunStatistics {
   std::int64_t executed = 0;  // task bodies called
   std::int64_t skipped = 0;   // tasks completed without their body
   // Per thread: time in task bodies, time in the scheduler around them (counter updates,
-  // spawns, skipped-task propagation, profiling), and the rest of wall_ns (waiting for work).
+  // spawns, skipped-task propagation, profiling, testing pending events between tasks), and the
+  // rest of wall_ns (waiting for work or for pending events).
   std::vector<std::int64_t> busy_ns, overhead_ns, idle_ns;
   // Outside the parallel region: arena entry, counter reset, root spawning, final wait.
   std::int64_t setup_ns = 0;

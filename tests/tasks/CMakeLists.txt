@@ -4,6 +4,7 @@ add_executable(test_tasks
   test_scheduler.cpp
   test_profile.cpp
   test_replay.cpp
+  test_async.cpp
 )
 target_link_libraries(test_tasks PRIVATE sphs_tasks GTest::gtest_main)
 gtest_discover_tests(test_tasks TEST_PREFIX "tasks." DISCOVERY_TIMEOUT 60)

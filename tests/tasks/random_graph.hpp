@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "task_graph.hpp"
@@ -17,11 +18,19 @@ inline TaskNames test_names() {
   return TaskNames{{"work", "other"}, {"", "density", "force"}};
 }
 
+// The same names with "other" marked asynchronous (its bodies may return a pending Completion).
+inline TaskNames async_test_names() {
+  TaskNames names = test_names();
+  names.type_flags = {0, TaskNames::asynchronous};
+  return names;
+}
+
 // n tasks, each with up to max_predecessors random predecessors of lower rank.
 inline TaskGraph random_dag(int n, int max_predecessors, unsigned seed,
-                            std::vector<std::pair<TaskId, TaskId>>* edges = nullptr) {
+                            std::vector<std::pair<TaskId, TaskId>>* edges = nullptr,
+                            TaskNames names = test_names()) {
   std::mt19937 rng(seed);
-  TaskGraph g(test_names());
+  TaskGraph g(std::move(names));
   std::uniform_real_distribution<double> cost(0.5, 2.0);
   for (int i = 0; i < n; ++i)
     g.add_task(static_cast<int>(rng() % 2), static_cast<int>(rng() % 3), i,
