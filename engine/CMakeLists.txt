@@ -4,7 +4,7 @@ add_library(sphs_engine_core INTERFACE)
 target_include_directories(sphs_engine_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphs_engine_core INTERFACE sphs_options sphs_physics)
 
-foreach(sub units params log io scene space runner app)
+foreach(sub units params log io scene space settings runner app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

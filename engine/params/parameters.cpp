@@ -278,10 +278,17 @@ std::string Parameters::origin(std::string_view section, std::string_view key) c
   return it == values_.end() || it->second.origin.empty() ? file_.string() : it->second.origin;
 }
 
+std::string ParameterRef::message(const std::string& problem) const {
+  return origin + ": " + section + ":" + key + ": " + one_line(problem);
+}
+
+ParameterRef Parameters::ref(std::string_view section, std::string_view key) const {
+  return {origin(section, key), std::string(section), std::string(key)};
+}
+
 std::string Parameters::message(std::string_view section, std::string_view key,
                                 const std::string& problem) const {
-  return origin(section, key) + ": " + std::string(section) + ":" + std::string(key) + ": " +
-         one_line(problem);
+  return ref(section, key).message(problem);
 }
 
 std::vector<std::string> Parameters::used_sections() const {

@@ -21,6 +21,17 @@
 
 namespace sphs {
 
+// One key and where its value came from, kept by the typed settings so that an error
+// found after the file was read (a folder that cannot be written, a time line that
+// does not fit the initial conditions) names the file, line and key like every other
+// parameter error.
+struct ParameterRef {
+  std::string origin;  // as Parameters::origin
+  std::string section, key;
+  // "<origin>: Section:key: <problem>" (the form of Parameters::message).
+  std::string message(const std::string& problem) const;
+};
+
 class Parameters {
  public:
   // Reads and validates file + "-P Section:key=value" overrides against the schema.
@@ -45,6 +56,7 @@ class Parameters {
   // "<origin>: Section:key: <problem>", the one-line form every parameter error uses.
   std::string message(std::string_view section, std::string_view key,
                       const std::string& problem) const;
+  ParameterRef ref(std::string_view section, std::string_view key) const;
 
   // The scene selected by Scene:name ("" when the ICs come from a file).
   const std::string& scene() const { return scene_; }

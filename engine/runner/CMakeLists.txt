@@ -43,8 +43,8 @@ target_include_directories(sphs_engine_instances PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(sphs_engine_instances PUBLIC sphs_engine_core sphs_space sphs_tasks sphs_physics)
 
 # The commands (command_run / command_check / command_ic of commands.hpp).
-if(TARGET sphs_params AND TARGET sphs_io AND TARGET sphs_log AND TARGET sphs_scene)
+if(TARGET sphs_settings AND TARGET sphs_log)
   add_library(sphs_runner STATIC checkpoint.cpp commands.cpp run_setup.cpp stop_signal.cpp)
-  target_link_libraries(sphs_runner PUBLIC sphs_engine_instances sphs_params sphs_io sphs_log
-                        sphs_scene sphs_units)
+  target_link_libraries(sphs_runner PUBLIC sphs_engine_instances sphs_settings sphs_params sphs_io
+                        sphs_log sphs_scene sphs_units)
 endif()

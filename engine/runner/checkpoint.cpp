@@ -8,8 +8,8 @@
 #include "io/initial_conditions.hpp"
 #include "params/parameters.hpp"
 #include "runner/factory.hpp"
-#include "runner/run_setup.hpp"
 #include "runner/simulation.hpp"
+#include "settings/run_settings.hpp"
 #include "space/box_state.hpp"
 
 namespace sphs {
@@ -128,6 +128,7 @@ bool restart_may_change(std::string_view key) {
 std::vector<std::string> check_checkpoint_matches(const CheckpointInfo& info,
                                                   const std::string& source,
                                                   const Parameters& params,
+                                                  const InitialConditionSettings& ic,
                                                   const SchemeChoice& choice) {
   if (info.dimension != choice.dimension || info.scheme != choice.scheme ||
       info.kernel != choice.kernel)
@@ -135,19 +136,17 @@ std::vector<std::string> check_checkpoint_matches(const CheckpointInfo& info,
                      run_text(info.dimension, info.scheme, info.kernel) +
                      " run, but the parameters describe a " +
                      run_text(choice.dimension, choice.scheme, choice.kernel) + " run");
-  if (params.scene().empty()) {
+  if (ic.scene.empty()) {
     // The ICs are not needed to continue, so a missing or unreadable file is no
     // error; one that is there must be the one the run started from.
     std::size_t n = info.particles;
-    std::filesystem::path ic;
     try {
-      ic = ic_file_path(params);
-      n = initial_conditions_particle_count(ic);
+      n = initial_conditions_particle_count(ic.file);
     } catch (const InputError&) {
     }
     if (n != info.particles)
       throw InputError(source + ": holds " + std::to_string(info.particles) +
-                       " particles, but the initial conditions " + ic.string() + " hold " +
+                       " particles, but the initial conditions " + ic.file.string() + " hold " +
                        std::to_string(n) + " (a checkpoint of another run?)");
   }
 

@@ -23,6 +23,7 @@ namespace sphs {
 
 class Parameters;
 class Simulation;
+struct InitialConditionSettings;
 struct SchemeChoice;
 
 struct CheckpointInfo {
@@ -81,9 +82,12 @@ bool restart_may_change(std::string_view section_key);
 // the run: dimension, scheme, kernel, the IC file's particle count (when the
 // file is still there) and every parameter that may not change. Returns the
 // parameters that did change (allowed ones) as "Section:key: old -> new".
+// `params` gives the flattened parameter list compared with the checkpoint's (and
+// where each value came from, for the message).
 std::vector<std::string> check_checkpoint_matches(const CheckpointInfo& info,
                                                   const std::string& source,
                                                   const Parameters& params,
+                                                  const InitialConditionSettings& ic,
                                                   const SchemeChoice& choice);
 
 }  // namespace sphs

@@ -30,6 +30,7 @@
 #include "runner/stop_signal.hpp"
 #include "runner/task_types.hpp"
 #include "scheduler.hpp"
+#include "settings/run_settings.hpp"
 #include "space/space.hpp"
 #include "task_graph.hpp"
 #include "task_profile.hpp"
@@ -101,7 +102,7 @@ int effective_threads(int requested) {
 }  // namespace
 
 int command_check(const Parameters& params, const RunOptions& options) {
-  RunSetup s = make_run_setup(params, options);
+  RunSetup s = make_run_setup(read_run_settings(params, options));
   // Build the space once to count the task cells; no task runs.
   ParticleData copy = s.ic.gas;
   Space space;
@@ -113,8 +114,8 @@ int command_check(const Parameters& params, const RunOptions& options) {
 }
 
 int command_ic(const Parameters& params, const std::filesystem::path& output_file) {
-  RunOptions options;
-  RunSetup s = make_run_setup(params, options);
+  const RunSettings settings = read_run_settings(params, RunOptions{});
+  RunSetup s = make_run_setup(settings);
   const std::filesystem::path out = std::filesystem::absolute(output_file);
   SnapshotMetadata meta;
   meta.subdir = out.parent_path();
@@ -123,7 +124,7 @@ int command_ic(const Parameters& params, const std::filesystem::path& output_fil
   meta.time = s.ic.time;
   meta.box = s.ic.box;
   meta.gamma = s.choice.eos.gamma;
-  meta.units = unit_factors(UnitSystem::from_parameters(params));
+  meta.units = unit_factors(settings.units);
   meta.parameters_yaml = params.used_parameters_yaml();
   meta.code = code_attributes(s);
   // The entropy column holds u unless the scene set entropies A or pressures P. The
@@ -160,21 +161,18 @@ namespace {
 
 // The nearest existing ancestor of `file` must be a writable folder (nothing is
 // created here). InputError naming the key and the path otherwise.
-void check_output_location(const Parameters& params, std::string_view section, std::string_view key,
-                           const std::filesystem::path& file) {
+void check_output_location(const ParameterRef& key, const std::filesystem::path& file) {
   std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
   std::error_code ec;
   while (!std::filesystem::exists(folder, ec) && folder.has_parent_path() &&
          folder != folder.parent_path())
     folder = folder.parent_path();
   if (!std::filesystem::is_directory(folder, ec))
-    throw InputError(params.message(
-        section, key,
-        "cannot write " + file.string() + ": " + folder.string() + " is not a folder"));
+    throw InputError(
+        key.message("cannot write " + file.string() + ": " + folder.string() + " is not a folder"));
   if (::access(folder.c_str(), W_OK) != 0)
-    throw InputError(params.message(
-        section, key,
-        "cannot write " + file.string() + ": " + folder.string() + " is not writable"));
+    throw InputError(
+        key.message("cannot write " + file.string() + ": " + folder.string() + " is not writable"));
 }
 
 // used_parameters.yml through a temporary name, checked after closing: a full
@@ -219,9 +217,10 @@ std::string resume_command(const Parameters& params, const RunOptions& options,
 int command_run(const Parameters& params, const RunOptions& options) {
   setup_logging();  // before the first message (a restart may warn while reading its checkpoint)
   const bool restarting = !options.restart_dir.empty();
-  const bool restarts_on = params.get_bool("Restarts", "enable");
-  const std::filesystem::path restart_dir = params.get_string("Restarts", "subdir");
-  const std::string restart_base = params.get_string("Restarts", "basename");
+  const RunSettings settings = read_run_settings(params, options);
+  const bool restarts_on = settings.restarts.enable;
+  const std::filesystem::path restart_dir = settings.restarts.subdir;
+  const std::string restart_base = settings.restarts.basename;
   const std::filesystem::path restart_file = io::restart_file_path(restart_dir, restart_base);
 
   // A restart reads and checks the whole checkpoint, and restores the engine,
@@ -240,35 +239,30 @@ int command_run(const Parameters& params, const RunOptions& options) {
           "{} was written by sphs {} (git {}), this is sphs {} (git {}): the continuation need "
           "not be bitwise that of an uninterrupted run",
           checkpoint_source, ck.code_version, ck.git_revision, version(), git_revision());
-    // The dimension a run takes from its IC file is the checkpoint's (the ICs are not read).
-    const bool dimension_given =
-        !params.scene().empty() || params.get_int("InitialConditions", "dimension") > 0;
-    s = make_restart_setup(params, options, dimension_given ? run_dimension(params) : ck.dimension,
-                           ck.time_begin, ck.box);
-    changed = check_checkpoint_matches(ck, checkpoint_source, params, s.choice);
+    s = make_restart_setup(settings, ck.dimension, ck.time_begin, ck.box);
+    changed = check_checkpoint_matches(ck, checkpoint_source, params, settings.ic, s.choice);
     sim = make_simulation(s.choice, ParticleData(), ck.box, s.settings);
     checkpoint.restore(*sim);
   } else {
-    s = make_run_setup(params, options);
+    s = make_run_setup(settings);
   }
-  const UnitSystem units = UnitSystem::from_parameters(params);
+  const UnitSystem& units = settings.units;
 
-  const bool snapshots_on = params.get_bool("Snapshots", "enable");
-  const std::filesystem::path subdir = params.get_string("Snapshots", "subdir");
-  const std::string stats_name = params.get_string("Statistics", "file_name");
+  const bool snapshots_on = settings.snapshots.enable;
+  const std::filesystem::path& subdir = settings.snapshots.subdir;
+  const std::string& stats_name = settings.statistics.file_name;
+  const std::string& profile_file = settings.profile.file;
   // Every output location is checked before anything is written, so a bad one
   // costs the user one message and leaves no partial output behind.
-  check_output_location(params, "Snapshots", "subdir", subdir / "used_parameters.yml");
-  check_output_location(params, "Statistics", "file_name", stats_name);
-  if (!s.profile_file.empty())
-    check_output_location(params, "Scheduler", "profile", s.profile_file);
-  if (restarts_on) check_output_location(params, "Restarts", "subdir", restart_file);
+  check_output_location(settings.snapshots.subdir_key, subdir / "used_parameters.yml");
+  check_output_location(settings.statistics.file_name_key, stats_name);
+  if (!profile_file.empty()) check_output_location(settings.profile.key, profile_file);
+  if (restarts_on) check_output_location(settings.restarts.subdir_key, restart_file);
   std::error_code ec;
   std::filesystem::create_directories(subdir, ec);
   if (ec)
-    throw InputError(
-        params.message("Snapshots", "subdir",
-                       "cannot create the folder " + subdir.string() + " (" + ec.message() + ")"));
+    throw InputError(settings.snapshots.subdir_key.message(
+        "cannot create the folder " + subdir.string() + " (" + ec.message() + ")"));
   if (!restarting) {
     write_used_parameters(subdir / "used_parameters.yml", params.used_parameters_yaml());
   } else if (!changed.empty()) {
@@ -286,12 +280,12 @@ int command_run(const Parameters& params, const RunOptions& options) {
     s.ic.gas = ParticleData();
   }
   std::unique_ptr<TaskProfile> profile;
-  if (!s.profile_file.empty()) {
+  if (!profile_file.empty()) {
     profile = std::make_unique<TaskProfile>();
     // A restart continues the profile of the run (its step numbers go on).
-    if (!restarting) std::filesystem::remove(s.profile_file, ec);
+    if (!restarting) std::filesystem::remove(profile_file, ec);
     sim->set_profile(profile.get());
-    std::filesystem::path graph = s.profile_file;
+    std::filesystem::path graph = profile_file;
     graph.replace_filename(graph.stem().string() + "_graph.csv");
     sim->set_graph_dump(graph.string());
   }
@@ -311,16 +305,15 @@ int command_run(const Parameters& params, const RunOptions& options) {
     spdlog::info("continuing from {} at step {}, t = {}", checkpoint_source, ck.step, ck.time);
   const TaskNames names = engine_tasks::names();
   auto flush_profile = [&] {
-    if (profile) profile->append_csv(s.profile_file, names);
+    if (profile) profile->append_csv(profile_file, names);
   };
   flush_profile();
 
   const auto& tl = s.settings.time;
   std::vector<double> snap_times;
   if (snapshots_on)
-    snap_times = snapshot_times(params.get_double("Snapshots", "time_first"),
-                                params.get_double("Snapshots", "delta_time"), tl.time_end,
-                                params.get_doubles("Snapshots", "output_list"));
+    snap_times = snapshot_times(settings.snapshots.time_first, settings.snapshots.delta_time,
+                                tl.time_end, settings.snapshots.output_list);
   std::size_t next_snap = 0;
   while (next_snap < snap_times.size() && snap_times[next_snap] < tl.time_begin) ++next_snap;
   int snap_number = restarting ? ck.snapshot_number : 0;
@@ -328,7 +321,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
   if (restarting)
     while (next_snap < snap_times.size() && snap_times[next_snap] <= sim->next_time() * (1 + 1e-14))
       ++next_snap;
-  const std::string basename = params.get_string("Snapshots", "basename");
+  const std::string& basename = settings.snapshots.basename;
   auto write_snap = [&](double t) {
     ParticleData state = sim->synchronised_state(t);
     const Box& box = sim->box();
@@ -351,7 +344,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
     spdlog::info("snapshot {} at t = {} -> {}", meta.number, t, path.string());
   };
 
-  const double stats_dt = params.get_double("Statistics", "delta_time");
+  const double stats_dt = settings.statistics.delta_time;
   StatisticsFile stats(stats_name, units, restarting);
   double next_stats = restarting ? ck.next_statistics : tl.time_begin;
   auto write_stats = [&](double t) {
@@ -363,7 +356,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
     stats.write(t, compute_statistics(gas, centre, u.data()));
   };
 
-  const double checkpoint_seconds = params.get_double("Restarts", "delta_hours") * 3600.0;
+  const double checkpoint_seconds = settings.restarts.delta_hours * 3600.0;
   auto last_checkpoint = std::chrono::steady_clock::now();
   auto checkpoint = [&] {
     CheckpointInfo info;
@@ -439,7 +432,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
                    resume_command(params, options, restart_dir));
       return exit_checkpointed;
     }
-    if (s.max_steps >= 0 && sim->steps_done() >= s.max_steps) {
+    if (settings.max_steps >= 0 && sim->steps_done() >= settings.max_steps) {
       if (restarts_on) checkpoint();
       break;
     }

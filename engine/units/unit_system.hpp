@@ -1,12 +1,10 @@
 // The internal unit system (InternalUnitSystem section, SWIFT convention):
 // five base units given as cgs factors; time = length / velocity and every
 // other unit is derived from those. A quantity q in internal units is
-// q * <unit>() in cgs.
+// q * <unit>() in cgs. read_run_settings (engine/settings) fills it from the file.
 #pragma once
 
 namespace sphs {
-
-class Parameters;
 
 struct UnitSystem {
   double mass_in_cgs = 1;         // g
@@ -14,8 +12,6 @@ struct UnitSystem {
   double velocity_in_cgs = 1;     // cm/s
   double current_in_cgs = 1;      // A (SWIFT's UnitCurrent_in_cgs)
   double temperature_in_cgs = 1;  // K
-
-  static UnitSystem from_parameters(const Parameters& params);
 
   double mass() const { return mass_in_cgs; }
   double length() const { return length_in_cgs; }

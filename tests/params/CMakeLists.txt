@@ -3,7 +3,6 @@ add_executable(params_tests
   test_scene_registration.cpp
   errors_test.cpp
   values_test.cpp
-  units_test.cpp
   statistics_test.cpp)
 target_link_libraries(params_tests PRIVATE sphs_params sphs_units sphs_log GTest::gtest_main)
 gtest_discover_tests(params_tests TEST_PREFIX "params." PROPERTIES LABELS "params")
@@ -15,9 +14,15 @@ if(TARGET sphs_scene_parameters)
   gtest_discover_tests(scene_schema_tests TEST_PREFIX "params." PROPERTIES LABELS "params")
 endif()
 
-# The switch-bound defaults of the schema against the schemes' own (needs the runner).
-if(TARGET sphs_runner)
-  add_executable(scheme_defaults_tests scheme_defaults_test.cpp test_scene_registration.cpp)
-  target_link_libraries(scheme_defaults_tests PRIVATE sphs_runner GTest::gtest_main)
-  gtest_discover_tests(scheme_defaults_tests TEST_PREFIX "params." PROPERTIES LABELS "params")
+# The parameter file as typed settings (engine/settings), and what they feed: the
+# schemes' switch bounds against the schemes' own defaults, the units.
+if(TARGET sphs_settings AND TARGET sphs_scene_parameters)
+  add_executable(settings_tests
+    run_settings_test.cpp
+    scheme_defaults_test.cpp
+    units_test.cpp
+    test_scene_registration.cpp)
+  target_link_libraries(settings_tests PRIVATE sphs_settings sphs_scene_parameters
+                        GTest::gtest_main)
+  gtest_discover_tests(settings_tests TEST_PREFIX "params." PROPERTIES LABELS "params")
 endif()

@@ -1,17 +1,22 @@
 // The parameter record of a run shows the switch bounds the run used: the schema's
 // defaults of SPH:alpha_min / alpha_max are SPHS's own (SphsParameters), and classic /
-// OSPH keep theirs unless the keys are given (engine/runner/run_setup.cpp).
+// OSPH keep theirs unless the keys are given (engine/settings/read_run_settings.cpp).
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "hydro/classic/classic_scheme.hpp"
 #include "hydro/sphs/sphs_scheme.hpp"
-#include "runner/run_setup.hpp"
+#include "runner/commands.hpp"
+#include "settings/run_settings.hpp"
 #include "yaml_files.hpp"
 
 namespace sphs::test {
 namespace {
+
+SchemeChoice scheme_choice(const Parameters& p, int dimension) {
+  return read_run_settings(p, RunOptions{}).scheme_in(dimension);
+}
 
 double recorded(const Parameters& p, const std::string& key) {
   for (const auto& [k, v] : p.used_parameters())

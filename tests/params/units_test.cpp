@@ -3,9 +3,10 @@
 
 #include <cmath>
 
+#include "runner/commands.hpp"
+#include "settings/run_settings.hpp"
 #include "units/physical_constants.hpp"
 #include "units/physical_constants_cgs.hpp"
-#include "units/unit_system.hpp"
 #include "yaml_files.hpp"
 
 namespace sphs::test {
@@ -14,7 +15,7 @@ namespace {
 TEST(Units, CgsDefaultsGiveCgsConstants) {
   TempFolder folder;
   const Parameters p = Parameters::load(folder.write("params.yml", minimal_yaml), {});
-  const UnitSystem u = UnitSystem::from_parameters(p);
+  const UnitSystem u = read_run_settings(p, RunOptions{}).units;
   EXPECT_EQ(u.time(), 1.0);
   const PhysicalConstants c = PhysicalConstants::in_units(u);
   EXPECT_EQ(c.newton_G, cgs::newton_G);
@@ -33,7 +34,7 @@ TEST(Units, AstrophysicalUnitsConvert) {
                                      "UnitVelocity_in_cgs: 1e5, UnitCurrent_in_cgs: 1, "
                                      "UnitTemp_in_cgs: 1}\n"),
       {});
-  const UnitSystem u = UnitSystem::from_parameters(p);
+  const UnitSystem u = read_run_settings(p, RunOptions{}).units;
   EXPECT_NEAR(u.time(), 3.08567758149e16, 1e3);  // kpc / (km/s) ~ 0.978 Gyr
   EXPECT_NEAR(u.energy(), 1.98841e53, 1e40);
   EXPECT_NEAR(u.density(), 1.98841e43 / std::pow(3.08567758149e21, 3), 1e-40);

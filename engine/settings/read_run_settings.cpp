@@ -1,0 +1,218 @@
+// read_run_settings: the one place where a run's parameter file is read (run_settings.hpp).
+// One helper per part of RunSettings; every problem is an InputError built with
+// Parameters::message, so it names the file, line and key.
+#include <cstdlib>
+#include <limits>
+
+#include "core/error.hpp"
+#include "kernels/kernel_list.hpp"
+#include "runner/commands.hpp"
+#include "settings/run_settings.hpp"
+
+namespace sphs {
+namespace {
+
+UnitSystem read_units(const Parameters& p) {
+  const char* s = "InternalUnitSystem";
+  UnitSystem u;
+  u.mass_in_cgs = p.get_double(s, "UnitMass_in_cgs");
+  u.length_in_cgs = p.get_double(s, "UnitLength_in_cgs");
+  u.velocity_in_cgs = p.get_double(s, "UnitVelocity_in_cgs");
+  u.current_in_cgs = p.get_double(s, "UnitCurrent_in_cgs");
+  u.temperature_in_cgs = p.get_double(s, "UnitTemp_in_cgs");
+  return u;
+}
+
+// InitialConditions:file_name, relative to the parameter file's folder.
+std::filesystem::path ic_file_path(const Parameters& p) {
+  const std::string file = p.get_string("InitialConditions", "file_name");
+  if (file.empty())
+    throw InputError(p.message("InitialConditions", "file_name",
+                               "give an initial-condition file or a Scene:name"));
+  std::filesystem::path path(file);
+  if (path.is_relative()) path = p.file().parent_path() / path;
+  return path;
+}
+
+SceneValues read_scene_values(const Parameters& p) {
+  SceneValues v;
+  for (const ParameterSpec* spec : Schema::instance().keys("Scene", p.scene()))
+    v.set("Scene", spec->key, p.get("Scene", spec->key), p.is_set("Scene", spec->key));
+  v.set("EoS", "gamma", p.get("EoS", "gamma"), p.is_set("EoS", "gamma"));
+  return v;
+}
+
+InitialConditionSettings read_initial_conditions(const Parameters& p) {
+  const char* IC = "InitialConditions";
+  InitialConditionSettings ic;
+  ic.scene = p.scene();
+  if (!ic.scene.empty()) {
+    ic.scene_values = read_scene_values(p);
+    ic.dimension = static_cast<int>(p.get_int("Scene", "dimension"));
+  } else {
+    ic.file = ic_file_path(p);
+    ic.dimension = static_cast<int>(p.get_int(IC, "dimension"));
+  }
+  ic.periodic = p.get_bool(IC, "periodic");
+  ic.box_size = p.get_doubles(IC, "box_size");
+  ic.shift = p.get_doubles(IC, "shift");
+  if (p.is_set("SPH", "initial_alpha")) ic.initial_alpha = p.get_double("SPH", "initial_alpha");
+  return ic;
+}
+
+EquationOfState read_eos(const Parameters& p) {
+  const double gamma = p.get_double("EoS", "gamma");
+  if (p.get_string("EoS", "type") != "isothermal") return EquationOfState::ideal_gas(gamma);
+  const double u = p.get_double("EoS", "isothermal_internal_energy");
+  if (!(u > 0.0))
+    throw InputError(p.message("EoS", "isothermal_internal_energy",
+                               "must be > 0 for the isothermal equation of state"));
+  return EquationOfState::isothermal(gamma, u);
+}
+
+// Scheme, kernel, EoS and every scheme's parameters (only the chosen scheme's are used).
+SchemeChoice read_scheme(const Parameters& p) {
+  SchemeChoice c;
+  c.scheme = p.get_string("SPH", "scheme");
+  c.kernel = p.get_string("SPH", "kernel");
+  c.eos = read_eos(p);
+  const double cfl = p.get_double("SPH", "CFL_condition");
+  const bool balsara = p.get_bool("SPH", "balsara");
+  const double beta = p.get_double("SPH", "viscosity_beta");
+  // Switch bounds: the schema's defaults are SPHS's; classic/OSPH keep their own
+  // (Morris & Monaghan) defaults unless the keys are given.
+  auto set_if = [&](const char* key, double& target) {
+    if (p.is_set("SPH", key)) target = p.get_double("SPH", key);
+  };
+  c.classic.cfl = cfl;
+  c.classic.balsara = balsara;
+  c.classic.beta = beta;
+  c.classic.alpha = p.get_double("SPH", "viscosity_alpha");
+  c.classic.time_dependent_alpha = p.get_bool("SPH", "time_dependent_alpha");
+  set_if("alpha_min", c.classic.alpha_min);
+  set_if("alpha_max", c.classic.alpha_max);
+  c.osph.cfl = cfl;
+  c.osph.balsara = balsara;
+  c.osph.beta = beta;
+  c.osph.alpha = c.classic.alpha;
+  c.osph.time_dependent_alpha = c.classic.time_dependent_alpha;
+  c.osph.alpha_min = c.classic.alpha_min;
+  c.osph.alpha_max = c.classic.alpha_max;
+  c.sphs.cfl = cfl;
+  c.sphs.balsara = balsara;
+  c.sphs.beta = beta;
+  c.sphs.alpha_min = p.get_double("SPH", "alpha_min");
+  c.sphs.alpha_max = p.get_double("SPH", "alpha_max");
+  c.sphs.alpha_min_balsara = p.get_bool("SPH", "alpha_min_balsara");
+  c.sphs.noise = p.get_double("SPH", "alpha_noise");
+  c.sphs.decay = p.get_double("SPH", "alpha_decay");
+  c.sphs.entropy_dissipation = p.get_bool("SPH", "conductivity");
+  c.sphs.energy_consistent = p.get_string("SPH", "thermal_equation") == "energy_consistent";
+  c.sphs.mass_dissipation = p.get_bool("SPH", "mass_dissipation");
+  const std::string frame = p.get_string("SPH", "mass_dissipation_frame");
+  c.sphs.mass_dissipation_frame = frame == "pair_mean"  ? MassDissipationFrame::pair_mean
+                                  : frame == "particle" ? MassDissipationFrame::particle
+                                                        : MassDissipationFrame::donor_cell;
+  c.sphs.max_mass_change = p.get_double("SPH", "max_mass_change");
+  c.sphs.density_self_correction = p.get_bool("SPH", "density_self_correction");
+  c.sphs.weighted_density = p.get_bool("SPH", "weighted_density");
+  if (!find_kernel(c.kernel))
+    throw InputError(p.message("SPH", "kernel", "unknown kernel (one of " + kernel_names() + ")"));
+  return c;
+}
+
+// Threads: --threads (or SPHS_THREADS through the command line), else
+// Scheduler:threads, else SPHS_THREADS, else all cores (0).
+int read_threads(const Parameters& p, const RunOptions& o) {
+  if (o.threads > 0) return o.threads;
+  const long long t = p.get_int("Scheduler", "threads");
+  if (t > 0) return static_cast<int>(t);
+  if (const char* env = std::getenv("SPHS_THREADS")) {
+    const int e = std::atoi(env);
+    if (e > 0) return e;
+  }
+  return 0;
+}
+
+// Everything but N_H (smoothing.neighbours) and, unless given, time_begin.
+EngineSettings read_engine(const Parameters& p, const RunOptions& o) {
+  EngineSettings e;
+  e.space.cell_split_size = static_cast<int>(p.get_int("Scheduler", "cell_split_size"));
+  e.smoothing.tolerance = p.get_double("SPH", "h_tolerance");
+  e.smoothing.h_min = p.get_double("SPH", "h_min");
+  const double h_max = p.get_double("SPH", "h_max");
+  e.smoothing.h_max = h_max > 0.0 ? h_max : std::numeric_limits<double>::infinity();
+  e.smoothing.max_iterations = static_cast<int>(p.get_int("SPH", "max_ghost_iterations"));
+  const char* T = "TimeIntegration";
+  e.time.time_begin = p.get_double(T, "time_begin");
+  e.time.time_end = p.get_double(T, "time_end");
+  e.time.dt_min = p.get_double(T, "dt_min");
+  e.time.dt_max = p.get_double(T, "dt_max");
+  e.time.limiter = p.get_bool(T, "limiter");
+  e.time.acceleration_criterion = p.get_double("SPH", "acceleration_criterion");
+  e.time.limiter_factor = static_cast<double>(p.get_int(T, "limiter_factor"));
+  e.time.velocity_damping_time = p.get_double(T, "velocity_damping_time");
+  e.time.conservative_pairs = p.get_bool(T, "conservative_pairs");
+  e.threads = read_threads(p, o);
+  return e;
+}
+
+SnapshotSettings read_snapshots(const Parameters& p) {
+  const char* S = "Snapshots";
+  SnapshotSettings s;
+  s.enable = p.get_bool(S, "enable");
+  s.subdir = p.get_string(S, "subdir");
+  s.basename = p.get_string(S, "basename");
+  s.time_first = p.get_double(S, "time_first");
+  s.delta_time = p.get_double(S, "delta_time");
+  s.output_list = p.get_doubles(S, "output_list");
+  s.subdir_key = p.ref(S, "subdir");
+  return s;
+}
+
+StatisticsSettings read_statistics(const Parameters& p) {
+  StatisticsSettings s;
+  s.delta_time = p.get_double("Statistics", "delta_time");
+  s.file_name = p.get_string("Statistics", "file_name");
+  s.file_name_key = p.ref("Statistics", "file_name");
+  return s;
+}
+
+RestartSettings read_restarts(const Parameters& p) {
+  RestartSettings r;
+  r.enable = p.get_bool("Restarts", "enable");
+  r.subdir = p.get_string("Restarts", "subdir");
+  r.basename = p.get_string("Restarts", "basename");
+  r.delta_hours = p.get_double("Restarts", "delta_hours");
+  r.subdir_key = p.ref("Restarts", "subdir");
+  return r;
+}
+
+}  // namespace
+
+RunSettings read_run_settings(const Parameters& p, const RunOptions& o) {
+  RunSettings s;
+  s.parameter_file = p.file();
+  s.units = read_units(p);
+  s.ic = read_initial_conditions(p);
+  s.scheme = read_scheme(p);
+  if (s.ic.dimension > 0) s.scheme.dimension = s.ic.dimension;
+  s.neighbours.neighbours = p.get_double("SPH", "neighbours");
+  s.neighbours.resolution_eta = p.get_double("SPH", "resolution_eta");
+  s.engine = read_engine(p, o);
+  const char* T = "TimeIntegration";
+  s.time_keys = {p.is_set(T, "time_begin"), p.ref(T, "time_end"), p.ref(T, "dt_min"),
+                 p.ref(T, "dt_max")};
+  s.snapshots = read_snapshots(p);
+  s.statistics = read_statistics(p);
+  s.restarts = read_restarts(p);
+  s.profile.file = !o.profile_file.empty() ? o.profile_file : p.get_string("Scheduler", "profile");
+  s.profile.key = p.ref("Scheduler", "profile");
+  if (o.max_steps)
+    s.max_steps = *o.max_steps;
+  else if (p.get_int(T, "max_steps") > 0)
+    s.max_steps = p.get_int(T, "max_steps");
+  return s;
+}
+
+}  // namespace sphs
