@@ -21,10 +21,19 @@ else()
 endif()
 set_target_properties(sphs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# docs/parameters.md is generated from the schema: cmake --build <dir> --target parameters_doc
+# Generated from the schema: docs/parameters.md (cmake --build <dir> --target parameters_doc)
+# and params/defaults.yml (--target parameters_defaults; test params.defaults_in_sync).
 add_custom_target(parameters_doc
-  COMMAND ${CMAKE_COMMAND} -DSPHS=$<TARGET_FILE:sphs> -DOUT=${PROJECT_SOURCE_DIR}/docs/parameters.md
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/write_parameters_doc.cmake
+  COMMAND ${CMAKE_COMMAND} -DSPHS=$<TARGET_FILE:sphs> -DOPTION=--list-parameters
+          -DOUT=${PROJECT_SOURCE_DIR}/docs/parameters.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/write_generated_file.cmake
   DEPENDS sphs
   COMMENT "Writing docs/parameters.md from sphs check --list-parameters"
+  VERBATIM)
+add_custom_target(parameters_defaults
+  COMMAND ${CMAKE_COMMAND} -DSPHS=$<TARGET_FILE:sphs> -DOPTION=--print-defaults
+          -DOUT=${PROJECT_SOURCE_DIR}/params/defaults.yml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/write_generated_file.cmake
+  DEPENDS sphs
+  COMMENT "Writing params/defaults.yml from sphs check --print-defaults"
   VERBATIM)

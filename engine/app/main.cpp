@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "log/version.hpp"
 #include "params/parameters.hpp"
+#include "params/schema_defaults.hpp"
 #include "params/schema_docs.hpp"
 #include "runner/commands.hpp"
 
@@ -25,6 +26,7 @@ struct CommandLine {
   sphs::RunOptions options;
   long long steps = -1;
   bool list_parameters = false;
+  bool print_defaults = false;
   std::string output_file;
 };
 
@@ -69,6 +71,11 @@ int dispatch(CLI::App& app, CLI::App* run, CLI::App* check, CLI::App* ic, Comman
     std::cout << sphs::schema_markdown();
     return 0;
   }
+  if (check->parsed() && cl.print_defaults) {
+    // uniform_box: the simplest built-in scene, so that params/defaults.yml runs as it stands.
+    std::cout << sphs::schema_defaults_yaml("uniform_box");
+    return 0;
+  }
   if (check->parsed() && cl.params_file.empty())
     throw CLI::RequiredError("params (or --list-parameters)");
   const sphs::Parameters params = sphs::Parameters::load(cl.params_file, cl.overrides);
@@ -108,6 +115,8 @@ int main(int argc, char** argv) {
   add_thread_option(check, cl);
   check->add_flag("--list-parameters", cl.list_parameters,
                   "print every parameter (type, default, range, unit, description) as markdown");
+  check->add_flag("--print-defaults", cl.print_defaults,
+                  "print a parameter file with every key at its default (params/defaults.yml)");
 
   auto* ic = app.add_subcommand("ic", "write the initial conditions the run would start from");
   add_params_options(ic, cl, true);

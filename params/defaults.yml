@@ -1,0 +1,209 @@
+# sphs parameters: every key of every section with its default value, its unit and a one-line
+# comment (type, allowed range [unit]: description).
+#
+# Generated from the parameter schema by `sphs check --print-defaults` (CMake target
+# parameters_defaults); do not edit by hand. docs/parameters.md has the same as tables.
+# Units "internal ..." are those of InternalUnitSystem.
+#
+# A valid run as it stands (sphs check params/defaults.yml): the initial conditions come from the
+# built-in scene uniform_box (Scene:name), and TimeIntegration:time_end, which has no default, is
+# set to 1. Commented out: the InitialConditions section (an HDF5 file instead of a scene; give
+# exactly one of them) and the keys of each scene.
+
+# InternalUnitSystem: Internal units as cgs factors (SWIFT convention)
+InternalUnitSystem:
+  UnitMass_in_cgs: 1      # real > 0 [g]: internal mass unit
+  UnitLength_in_cgs: 1    # real > 0 [cm]: internal length unit
+  UnitVelocity_in_cgs: 1  # real > 0 [cm/s]: internal velocity unit (time unit = length / velocity)
+  UnitCurrent_in_cgs: 1   # real > 0 [A]: internal current unit
+  UnitTemp_in_cgs: 1      # real > 0 [K]: internal temperature unit
+
+# InitialConditions: Initial conditions from an HDF5 file in the GADGET/SWIFT layout (or use Scene)
+# (optional section, not used by this file: give it instead of Scene)
+# InitialConditions:
+#   file_name: ""   # string: HDF5 initial-condition file, relative to the parameter file's folder (exactly one of this and Scene:name)
+#   periodic: true  # bool: periodic boundary conditions in every direction
+#   box_size: []    # list of reals, each > 0, 0 to 3 values [internal length]: box side lengths (1 to 3 values); empty = the file's Header/BoxSize
+#   dimension: 0    # integer in [0, 3]: 1, 2 or 3; 0 = the file's Header/Dimension
+#   shift: []       # list of reals, 0 to 3 values [internal length]: displacement added to every position on reading; empty = none
+
+# Scene: Initial conditions from a built-in generator selected by Scene:name; the keys beyond the
+# common ones depend on the scene (optional section: this file's initial conditions)
+Scene:
+  name: uniform_box       # string, required (no default: this file's value): built-in initial-condition generator (see the per-scene tables)
+  dimension: 3            # integer in [1, 3]: number of spatial dimensions
+  particles_per_side: 32  # integer >= 1: lattice particles along each box side
+  # The keys of each scene, valid only with that Scene:name:
+  # --- blob_3d: Agertz et al. (2007) blob test: dense cloud in a Mach 2.7 wind
+  # density_contrast: 10  # real >= 1: chi = rho_cloud / rho_wind
+  # cloud_radius: 0.1     # real in (0, 0.5) [internal length]: cloud radius R_cl
+  # wind_density: 1       # real > 0 [internal density]: wind density
+  # pressure: 1           # real > 0 [internal pressure]: uniform pressure (cloud and wind)
+  # wind_mach: 2.7        # real >= 0: wind Mach number with respect to the wind sound speed
+  # tunnel_length: 3      # real > 0 [internal length]: box length along the wind (z); the cross-section is 1 x 1
+  # cloud_z: 0.5          # real >= 0 [internal length]: z of the cloud centre
+  # --- contact_2d: Square contact discontinuity in pressure equilibrium (Saitoh & Makino 2013)
+  # density: 1                 # real > 0 [internal density]: density of the gas around the square
+  # density_contrast: 1000     # real > 0: rho_square / rho_outside
+  # pressure: 1                # real > 0 [internal pressure]: uniform pressure
+  # square_size: 0.5           # real in (0, 1) [internal length]: side of the dense square centred at (0.5, 0.5)
+  # spacing_ratio: 1           # real > 0: lattice spacing outside / inside the square (1: equal spacing, sqrt(contrast): equal masses)
+  # scheme_equilibrium: false  # bool: true: entropies set at step 0 so that the scheme's own pressure is uniform (contact smeared over a kernel); false: A = P / rho^gamma of each phase (sharp)
+  # --- glass: random start of a glass (relax it with strong damping, see README)
+  # box_size: 1  # real > 0 [internal length]: side of the periodic box
+  # density: 1   # real > 0 [internal density]: mean density
+  # pressure: 1  # real > 0 [internal pressure]: uniform pressure (sets the sound speed of the relaxation)
+  # seed: 1      # integer in [0, 1e+18]: seed of the random positions
+  # --- gresho_2d: Gresho-Chan vortex in 2D (static rotating flow)
+  # density: 1          # real > 0 [internal density]: uniform density
+  # pressure_offset: 0  # real >= 0 [internal pressure]: constant P0 added to the pressure profile (SWIFT's option)
+  # glass_file: ""      # string: HDF5 file whose positions replace the lattice (a relaxed glass); empty = cubic lattice
+  # glass_tiles: 1      # integer >= 1: copies of the glass along each side
+  # --- kelvin_helmholtz_2d: Kelvin-Helmholtz, McNally et al. (2012) smooth 1:2 set-up
+  # outer_density: 1          # real > 0 [internal density]: density outside the stripe (y < 1/4 or y >= 3/4)
+  # inner_density: 2          # real > 0 [internal density]: density of the stripe 1/4 <= y < 3/4
+  # outer_velocity: 0.5       # real [internal velocity]: x-velocity outside the stripe
+  # inner_velocity: -0.5      # real [internal velocity]: x-velocity of the stripe
+  # pressure: 2.5             # real > 0 [internal pressure]: uniform pressure
+  # transition_length: 0.025  # real >= 0 [internal length]: width L of the smooth transitions (0: sharp interfaces)
+  # seed_amplitude: 0.01      # real [internal velocity]: amplitude of the seeded v_y = A sin(4 pi x)
+  # equal_mass: true          # bool: true: equal masses, spacing ~ rho^(-1/2); false: equal spacing, masses ~ rho
+  # --- kelvin_helmholtz_multimass_2d: Kelvin-Helmholtz 1:8 contrast, equal spacing, unequal masses (SPHS)
+  # outer_density: 1      # real > 0 [internal density]: density outside the stripe (y < 1/4 or y >= 3/4)
+  # inner_density: 8      # real > 0 [internal density]: density of the stripe 1/4 <= y < 3/4
+  # outer_velocity: 0.5   # real [internal velocity]: x-velocity outside the stripe
+  # inner_velocity: -0.5  # real [internal velocity]: x-velocity of the stripe
+  # pressure: 2.5         # real > 0 [internal pressure]: uniform pressure
+  # transition_length: 0  # real >= 0 [internal length]: width L of the smooth transitions (0: sharp interfaces)
+  # seed_amplitude: 0.01  # real [internal velocity]: amplitude of the seeded v_y = A sin(4 pi x)
+  # equal_mass: false     # bool: true: equal masses, spacing ~ rho^(-1/2); false: equal spacing, masses ~ rho
+  # --- noh_2d: Noh implosion in 2D: cold gas converging radially at |v0|
+  # density: 1       # real > 0 [internal density]: initial density rho0
+  # speed: 1         # real > 0 [internal velocity]: inflow speed (magnitude of v0)
+  # pressure: 1e-06  # real > 0 [internal pressure]: initial pressure P0 (cold gas)
+  # box_size: 2      # real > 0 [internal length]: side of the periodic box; the flow converges on its centre
+  # glass_file: ""   # string: HDF5 file whose positions replace the lattice (a relaxed glass); empty = cubic lattice
+  # glass_tiles: 1   # integer >= 1: copies of the glass along each side
+  # --- noh_3d: Noh implosion in 3D: cold gas converging radially at |v0|
+  # density: 1       # real > 0 [internal density]: initial density rho0
+  # speed: 1         # real > 0 [internal velocity]: inflow speed (magnitude of v0)
+  # pressure: 1e-06  # real > 0 [internal pressure]: initial pressure P0 (cold gas)
+  # box_size: 2      # real > 0 [internal length]: side of the periodic box; the flow converges on its centre
+  # glass_file: ""   # string: HDF5 file whose positions replace the lattice (a relaxed glass); empty = cubic lattice
+  # glass_tiles: 1   # integer >= 1: copies of the glass along each side
+  # --- sedov_2d: Sedov-Taylor blast in 2D: lattice, energy in the central particles
+  # energy: 1             # real > 0 [internal energy]: blast energy E
+  # density: 1            # real > 0 [internal density]: ambient density rho0
+  # pressure: 1e-06       # real > 0 [internal pressure]: ambient pressure P0 (cold medium)
+  # box_size: 1           # real > 0 [internal length]: side of the periodic box; the blast is at its centre
+  # energy_particles: 12  # integer >= 1: number of central particles sharing the energy
+  # glass_file: ""        # string: HDF5 file whose positions replace the lattice (a relaxed glass); empty = cubic lattice
+  # glass_tiles: 1        # integer >= 1: copies of the glass along each side
+  # --- sedov_3d: Sedov-Taylor blast in 3D: lattice, energy in the central particles
+  # energy: 1             # real > 0 [internal energy]: blast energy E
+  # density: 1            # real > 0 [internal density]: ambient density rho0
+  # pressure: 1e-06       # real > 0 [internal pressure]: ambient pressure P0 (cold medium)
+  # box_size: 1           # real > 0 [internal length]: side of the periodic box; the blast is at its centre
+  # energy_particles: 32  # integer >= 1: number of central particles sharing the energy
+  # glass_file: ""        # string: HDF5 file whose positions replace the lattice (a relaxed glass); empty = cubic lattice
+  # glass_tiles: 1        # integer >= 1: copies of the glass along each side
+  # --- sod_1d: Sod shock tube in 1D, equal masses, periodic [0,2) (two interfaces)
+  # left_density: 1              # real > 0 [internal density]: density of the left (dense) state
+  # left_pressure: 1             # real > 0 [internal pressure]: pressure of the left state
+  # right_density: 0.125         # real > 0 [internal density]: density of the right state
+  # right_pressure: 0.1          # real > 0 [internal pressure]: pressure of the right state
+  # interface_alpha: 1           # real >= 0: initial viscosity alpha within interface_alpha_width of either interface (SPHS: 1)
+  # interface_alpha_width: 0.05  # real >= 0 [internal length]: half-width of that band (SPHS: 0.05)
+  # --- sod_3d: SPHS 3D Sod tube: equal-mass lattices with 8:1 number density
+  # layers_per_length: 128       # integer >= 2 [1 / length]: lattice layers of the left state per unit length along x (SPHS: 800)
+  # left_density: 1              # real > 0 [internal density]: density of the left (dense) state
+  # left_pressure: 1             # real > 0 [internal pressure]: pressure of the left state
+  # right_density: 0.125         # real > 0 [internal density]: density of the right state
+  # right_pressure: 0.1          # real > 0 [internal pressure]: pressure of the right state
+  # interface_alpha: 1           # real >= 0: initial viscosity alpha within interface_alpha_width of either interface (SPHS: 1)
+  # interface_alpha_width: 0.05  # real >= 0 [internal length]: half-width of that band (SPHS: 0.05)
+  # --- uniform_box: cubic lattice at uniform density and pressure, optional noise
+  # box_size: 1      # real > 0 [internal length]: side length of the cubic box
+  # density: 1       # real > 0 [internal mass / length^D]: mass density rho
+  # pressure: 1      # real > 0 [internal pressure]: pressure P (entropy A = P / rho^gamma with EoS:gamma)
+  # perturbation: 0  # real in [0, 0.5) [lattice spacing]: random displacement per coordinate, uniform in [-p, p] lattice spacings
+  # seed: 1          # integer in [0, 1e+18]: seed of the perturbation's random numbers
+  # periodic: true   # bool: periodic box
+
+# SPH: Hydrodynamics scheme, kernel, neighbour number and dissipation switches
+SPH:
+  scheme: sphs                         # string, one of classic | osph | sphs: classic (GADGET-2 density-entropy SPH), osph (Read et al. 2010) or sphs (Read & Hayfield 2012)
+  kernel: hoct4                        # string, one of cubic | quintic | wendland_c2 | wendland_c4 | wendland_c6 | hoct4: smoothing kernel
+  neighbours: 0                        # real >= 0: weighted neighbour number inside the support; 0 = the kernel's recommended value
+  resolution_eta: 0                    # real >= 0: eta = h (rho/m)^(1/D) instead of neighbours; 0 = use neighbours
+  CFL_condition: 0.2                   # real in (0, 1]: Courant factor of the hydro time step
+  h_tolerance: 1e-04                   # real in (0, 1): relative tolerance on the neighbour number in the smoothing-length solver
+  h_min: 0                             # real >= 0 [internal length]: smallest support radius H; 0 = none
+  h_max: 0                             # real >= 0 [internal length]: largest support radius H; 0 = none
+  max_ghost_iterations: 30             # integer >= 1: smoothing-length iterations before the run stops with an error
+  initial_alpha: 0                     # real >= 0: initial viscosity alpha of every particle (switch schemes osph and sphs)
+  alpha_max: 1                         # real >= 0: upper bound of the viscosity switch (classic/osph: 2 unless given)
+  alpha_min: 0.2                       # real >= 0: lower bound of the viscosity switch (classic/osph: 0.1 unless given)
+  alpha_min_balsara: true              # bool: SPHS: scale the floor alpha_min of the viscosity and entropy dissipation by the Balsara factor (decision 11.17)
+  alpha_noise: 0.05                    # real >= 0: n_s, noise term of the SPHS switch (Read & Hayfield 2012 eq. 16)
+  alpha_decay: 1                       # real > 0: decay constant C of the switch: tau = H / (C v_max)
+  balsara: true                        # bool: Balsara (1995) shear limiter on the viscosity
+  viscosity_beta: 3                    # real >= 0: beta of the artificial viscosity (beta = 2 alpha for Monaghan 1997)
+  viscosity_alpha: 0.8                 # real >= 0: constant viscosity alpha of the classic scheme
+  time_dependent_alpha: false          # bool: classic scheme: Morris & Monaghan (1997) time-dependent alpha
+  conductivity: true                   # bool: entropy (thermal energy) dissipation
+  thermal_equation: energy_consistent  # string, one of entropy | energy_consistent: SPHS: entropy = dA/dt from dissipation only (as published; total energy conserved to truncation error only: -9% in the 2D Sedov blast); energy_consistent = plus the term that makes the OSPH force conserve total energy (physics.md 4.1, docs/physics-decisions.md 11.4)
+  density_self_correction: true        # bool: SPHS: subtract eps m W(0,H) from the density, eps making a cubic lattice exact (removes HOCT4's 0.75-3.3% density bias)
+  mass_dissipation: true               # bool: SPHS multimass dissipation (Read & Hayfield 2012 eq. 36)
+  mass_dissipation_frame: donor_cell   # string, one of donor_cell | pair_mean | particle: SPHS: velocity and specific energy carried by the exchanged mass: donor_cell = the donor's own (upwind; conservative, Galilean invariant, keeps u > 0); pair_mean = the pair's mean; particle = the paper's eqs. 39-40 (frame-dependent) (docs/physics-decisions.md 11.12, 11.16)
+  max_mass_change: 0.1                 # real >= 0: SPHS: time-step criterion dt <= f m / |dm/dt| (mass dissipation changes no particle's mass by more than the fraction f per step); 0 = off
+  weighted_density: false              # bool: SPHS: OSPH's entropy-weighted density (physics.md 3.4) instead of the standard one (decision 11.1)
+  acceleration_criterion: 0            # real >= 0: time-step criterion dt = C sqrt(H/|a|); 0 = off
+
+# EoS: Equation of state
+EoS:
+  type: ideal_gas                # string, one of ideal_gas | isothermal: equation of state
+  gamma: 1.6666666666666667      # real > 1: adiabatic index of the ideal gas
+  isothermal_internal_energy: 0  # real >= 0 [internal energy / internal mass]: specific internal energy of the isothermal EoS (required > 0 there)
+
+# TimeIntegration: Time line: begin, end, step bounds, limiter
+TimeIntegration:
+  time_begin: 0              # real [internal time]: start time of the simulation
+  time_end: 1                # real, required (no default: this file's value) [internal time]: end time of the simulation
+  dt_min: 1e-10              # real > 0 [internal time]: smallest allowed step; a smaller required step stops the run
+  dt_max: 0.01               # real > 0 [internal time]: largest step (time bin 0)
+  limiter: true              # bool: Saitoh & Makino (2009) time-step limiter
+  limiter_factor: 4          # integer >= 2: largest allowed ratio of neighbouring particles' time steps
+  conservative_pairs: false  # bool: integrate each pair on the shorter of its particles' steps: momentum and mass conserved to round-off with individual time steps (an extra reaction loop)
+  max_steps: 0               # integer >= 0: stop after this many steps; 0 = no limit
+  velocity_damping_time: 0   # real >= 0 [internal time]: tau of a velocity damping v <- v exp(-dt/tau) in every kick (glass relaxation); 0 = off
+
+# Snapshots: HDF5 snapshots with an XDMF sidecar
+Snapshots:
+  enable: true        # bool: write snapshots
+  basename: snapshot  # string: file name prefix: <subdir>/<basename>_NNNN.hdf5
+  subdir: output      # string: output folder, relative to the working directory
+  time_first: 0       # real [internal time]: time of the first snapshot
+  delta_time: 0       # real >= 0 [internal time]: interval between snapshots; 0 = only the first and the last
+  output_list: []     # list of reals [internal time]: explicit snapshot times; when given, replaces time_first and delta_time
+
+# Statistics: Global conservation diagnostics written to a text file
+Statistics:
+  delta_time: 0              # real >= 0 [internal time]: interval between statistics lines; 0 = every step
+  file_name: statistics.txt  # string: statistics file, relative to the working directory
+
+# Scheduler: Threads, cell splitting, task profiling
+Scheduler:
+  threads: 0            # integer >= 0: worker threads; 0 = SPHS_THREADS or all cores
+  cell_split_size: 400  # integer >= 1: a cell with more particles is split into octants
+  profile: ""           # string: CSV file of per-task timings (as --profile); empty = none
+
+# Restarts: Checkpoints for continuing a run bitwise identically (sphs run PARAMS --restart DIR;
+# README "Restarts"). A restart may change TimeIntegration:time_end, max_steps and dt_min,
+# Scheduler:threads and profile, and the Snapshots, Statistics and Restarts sections; any other
+# parameter must be as in the checkpoint
+Restarts:
+  enable: false    # bool: write checkpoints every delta_hours of wall-clock time and when the run stops at --steps / TimeIntegration:max_steps (SIGINT/SIGTERM write one in any case)
+  subdir: restart  # string: checkpoint folder (continue with sphs run PARAMS --restart FOLDER)
+  delta_hours: 1   # real > 0 [hours]: wall-clock interval between checkpoints
+  basename: sphs   # string: checkpoint file <subdir>/<basename>.rst; the one before is kept as <basename>.rst.prev
