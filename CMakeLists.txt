@@ -77,6 +77,6 @@ if(SPHS_BUILD_TESTS)
 endif()
 
 if(SPHS_BUILD_BENCHMARKS)
-  find_package(benchmark CONFIG QUIET)
+  find_package(benchmark CONFIG REQUIRED)  # libbenchmark-dev (scripts/install-dependencies.sh)
   add_subdirectory(bench)
 endif()

@@ -89,10 +89,11 @@ LoopCounts run_loop(const Scheme& scheme, Loop loop, ParticleData& p, const Spac
     for (const Interaction& in : space.interactions(static_cast<int>(t))) {
       const auto pairs = space.block_pairs(in);
       for (std::size_t k = 0; k < pairs.size();) {
-        const Cell& a = space.cell(static_cast<int>(pairs[k].a));
+        const ParticleRange a = space.cell(static_cast<int>(pairs[k].a)).gas();
         ranges.clear();
-        for (; k < pairs.size() && space.cell(static_cast<int>(pairs[k].a)).begin == a.begin; ++k) {
-          const Cell& b = space.cell(static_cast<int>(pairs[k].b));
+        for (; k < pairs.size() && space.cell(static_cast<int>(pairs[k].a)).gas().begin == a.begin;
+             ++k) {
+          const ParticleRange b = space.cell(static_cast<int>(pairs[k].b)).gas();
           if (!ranges.empty() && ranges.back().end == b.begin)
             ranges.back().end = b.end;
           else
@@ -175,7 +176,11 @@ void bench(const Scheme& scheme, double neighbours, int side, int reps, const Sp
   box.dimension = Dim;
   box.periodic = true;
   Space space;
-  space.rebuild(p, box, ss);
+  {
+    ParticleSet set(std::move(p));
+    space.rebuild(set, box, ss);
+    p = std::move(set.gas());
+  }
   std::printf("== %s / %s / %g neighbours, %d^3 lattice, %zu task cells, %zu block pairs ==\n",
               std::string(Scheme::name).c_str(), std::string(Scheme::Kernel::name).c_str(),
               neighbours, side, space.task_cells().size(), space.block_pair_count());

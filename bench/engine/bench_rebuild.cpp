@@ -54,7 +54,7 @@ Timing time_rebuild(const ParticleData& initial, const SpaceSettings& settings, 
   Timing t;
   tbb::task_arena arena(threads);
   for (int r = 0; r < reps; ++r) {
-    ParticleData p = initial;
+    ParticleSet p(initial);
     Space space;
     const auto t0 = std::chrono::steady_clock::now();
     arena.execute([&] { space.rebuild(p, box, settings); });

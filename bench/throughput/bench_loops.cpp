@@ -33,7 +33,6 @@
 
 #include "runner/factory.hpp"
 #include "runner/simulation.hpp"
-#include "runner/task_types.hpp"
 #include "task_graph.hpp"
 #include "task_profile.hpp"
 
@@ -111,13 +110,13 @@ void measure(const Config& cfg, int side, int steps) {
       cpu += step_cpu;
       if (threads == 1 && step == steps - 1) {
         sim->set_profile(nullptr);
-        const TaskNames names = engine_tasks::names();
+        const TaskNames names = sim->task_names();
         // Loop time per subtype and executed tasks per subtype, against the graph's.
         std::map<int, double> loop_seconds, other_seconds;
         std::map<int, long> executed, held;
         for (const TaskRecord& r : profile.records()) {
           const double dt = double(r.end_ns - r.start_ns) * 1e-9;
-          if (r.subtype != engine_tasks::none) {
+          if (r.subtype != 0) {
             loop_seconds[r.subtype] += dt;
             ++executed[r.subtype];
           } else {
@@ -126,7 +125,7 @@ void measure(const Config& cfg, int side, int steps) {
         }
         const TaskGraph& g = sim->graph();
         for (TaskId t = 0; t < static_cast<TaskId>(g.size()); ++t)
-          if (g.task(t).subtype != engine_tasks::none) ++held[g.task(t).subtype];
+          if (g.task(t).subtype != 0) ++held[g.task(t).subtype];
         // Passes of each loop in this step (1 unless a ghost re-ran the density).
         double passes = 0.0;
         for (const auto& [sub, n] : executed) passes += double(n) / double(held[sub]);

@@ -11,11 +11,33 @@ add_library(sphs_modules STATIC
   hydro/hydro_module.cpp)
 target_link_libraries(sphs_modules PUBLIC sphs_timeline sphs_space sphs_tasks sphs_physics)
 
-set(_sphs_kernels cubic quintic wendland_c2 wendland_c4 wendland_c6 hoct4)
-set(_sphs_kernel_classes CubicKernel QuinticKernel WendlandC2Kernel WendlandC4Kernel
-    WendlandC6Kernel Hoct4Kernel)
-set(_sphs_schemes classic osph sphs)
-set(_sphs_scheme_classes ClassicScheme OsphScheme SphsScheme)
+# The kernels and schemes are listed once, in physics/kernels/kernel_registry.hpp and
+# physics/hydro/scheme_registry.hpp: their X(name, Class...) lines are read here.
+function(sphs_read_registry file names classes)
+  file(READ ${file} _text)
+  string(REGEX MATCHALL "\n  X\\([a-z0-9_]+, [A-Za-z0-9]+" _entries "${_text}")
+  set(_n "")
+  set(_c "")
+  foreach(_entry IN LISTS _entries)
+    string(REGEX REPLACE ".*X\\(([a-z0-9_]+), ([A-Za-z0-9]+)" "\\1" _name "${_entry}")
+    string(REGEX REPLACE ".*X\\(([a-z0-9_]+), ([A-Za-z0-9]+)" "\\2" _class "${_entry}")
+    list(APPEND _n ${_name})
+    list(APPEND _c ${_class})
+  endforeach()
+  set(${names} ${_n} PARENT_SCOPE)
+  set(${classes} ${_c} PARENT_SCOPE)
+endfunction()
+sphs_read_registry(${PROJECT_SOURCE_DIR}/physics/kernels/kernel_registry.hpp _sphs_kernels
+                   _sphs_kernel_classes)
+sphs_read_registry(${PROJECT_SOURCE_DIR}/physics/hydro/scheme_registry.hpp _sphs_schemes
+                   _sphs_scheme_classes)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/physics/kernels/kernel_registry.hpp
+             ${PROJECT_SOURCE_DIR}/physics/hydro/scheme_registry.hpp)
+list(LENGTH _sphs_kernels _sphs_kernel_count)
+list(LENGTH _sphs_schemes _sphs_scheme_count)
+math(EXPR _sphs_last_kernel "${_sphs_kernel_count} - 1")
+math(EXPR _sphs_last_scheme "${_sphs_scheme_count} - 1")
 # Development builds may compile fewer kernels (e.g. -DSPHS_ENGINE_KERNELS="cubic;hoct4");
 # the factory then reports the missing combinations as an input error.
 set(SPHS_ENGINE_KERNELS "${_sphs_kernels}" CACHE STRING "kernels compiled into the engine")
@@ -23,10 +45,10 @@ set(_sphs_instances "")
 set(SPHS_DECLARATIONS "")
 set(SPHS_ENTRIES "")
 foreach(SPHS_DIM 1 2 3)
-  foreach(_s RANGE 2)
+  foreach(_s RANGE ${_sphs_last_scheme})
     list(GET _sphs_schemes ${_s} SPHS_SCHEME)
     list(GET _sphs_scheme_classes ${_s} SPHS_SCHEME_CLASS)
-    foreach(_k RANGE 5)
+    foreach(_k RANGE ${_sphs_last_kernel})
       list(GET _sphs_kernels ${_k} _kname)
       if(NOT _kname IN_LIST SPHS_ENGINE_KERNELS)
         continue()

@@ -3,6 +3,9 @@
 // Names and defaults follow SWIFT's parameter files where a counterpart exists.
 #include "params/schema.hpp"
 
+#include "hydro/scheme_registry.hpp"
+#include "kernels/kernel_list.hpp"
+
 namespace sphs {
 
 std::vector<SectionSpec> builtin_sections() {
@@ -30,8 +33,8 @@ std::vector<SectionSpec> builtin_sections() {
 }
 
 std::vector<ParameterSpec> builtin_parameters() {
-  const std::vector<std::string> kernels = {"cubic",       "quintic",     "wendland_c2",
-                                            "wendland_c4", "wendland_c6", "hoct4"};
+  std::vector<std::string> kernels;  // physics/kernels/kernel_registry.hpp
+  for (const KernelDescriptor& k : kernel_table) kernels.emplace_back(k.name);
   const std::string U = "InternalUnitSystem";
   const std::string IC = "InitialConditions";
   const std::string T = "TimeIntegration";
@@ -72,7 +75,7 @@ std::vector<ParameterSpec> builtin_parameters() {
       string_key("SPH", "scheme", "sphs",
                  "classic (GADGET-2 density-entropy SPH), osph (Read et al. 2010) or sphs "
                  "(Read & Hayfield 2012)")
-          .one_of({"classic", "osph", "sphs"}),
+          .one_of(std::vector<std::string>(std::begin(scheme_names), std::end(scheme_names))),
       string_key("SPH", "kernel", "hoct4", "smoothing kernel").one_of(kernels),
       real_key("SPH", "neighbours", 0, "",
                "weighted neighbour number inside the support; 0 = the kernel's recommended value")

@@ -1,7 +1,7 @@
 // EngineEvaluator: the small-box harness (physics/harness/small_box.hpp)
 // evaluating the SPH loops through the real code path (issue 3 item 6): space,
-// cells, interaction lists, the task graph and the oneTBB scheduler of
-// Engine<Scheme> (engine_impl.hpp), instead of the O(N^2) brute force.
+// cells, interaction lists, the task graph and the oneTBB scheduler of the
+// driver with HydroModule<Scheme> (modules/hydro/), instead of the O(N^2) brute force.
 //
 //   SmallBox<Scheme, EngineEvaluator> box(scheme, Box{...});            // 1 thread
 //   SmallBox<Scheme, EngineEvaluator> box(scheme, Box{...}, EngineEvaluator(2));
@@ -56,10 +56,10 @@
 #include "harness/small_box.hpp"
 #include "hydro/loops.hpp"
 #include "hydro/scheme_concept.hpp"
+#include "modules/hydro/make_engine.hpp"
 #include "particles/box.hpp"
 #include "particles/particle_data.hpp"
 #include "reference/brute_force.hpp"
-#include "runner/engine_impl.hpp"
 #include "runner/simulation.hpp"
 #include "smoothing_length/smoothing_length.hpp"
 #include "space/space.hpp"
@@ -153,9 +153,9 @@ class EngineEvaluator {
     es.space = space_;
     es.smoothing = hs;
     es.threads = threads_;
-    Engine<S> engine(scheme, p, box, es);
-    engine.compute_hydro();
-    const ParticleData& out = engine.particles();
+    const auto engine = make_hydro_engine(scheme, ParticleSet(p), box, es);
+    engine->compute_hydro();
+    const ParticleData& out = engine->particles();
     if (out.size() != n) throw std::logic_error("EngineEvaluator: the engine changed N");
 
     // Back into the harness order, by id.
@@ -169,7 +169,8 @@ class EngineEvaluator {
     }
     for (std::size_t f = 0; f < field_count; ++f) {
       const Field field = static_cast<Field>(f);
-      if (!p.has(field) || !out.has(field) || is_transient(field)) continue;  // scratch
+      if (!p.has(field) || !out.has(field) || is_transient(field)) continue;        // scratch
+      if (kind_of(field) != FieldKind::real || is_particle_major(field)) continue;  // time line
       for (int c = 0; c < components_of(field); ++c) {
         const double* src = out.column(field, c);
         double* dst = p.column(field, c);
@@ -178,10 +179,10 @@ class EngineEvaluator {
     }
 
     report_.passes += 1;
-    report_.threads = engine.threads();
-    report_.task_cells = engine.space().task_cells().size();
-    report_.rebuilds = engine.rebuild_count();
-    report_.tasks_run = engine.run_statistics().executed;
+    report_.threads = engine->threads();
+    report_.task_cells = engine->space().task_cells().size();
+    report_.rebuilds = engine->rebuild_count();
+    report_.tasks_run = engine->run_statistics().executed;
     report_.reordered = reordered;
     report_.fixed_h = fixed_h;
     snapshot_ = p;
@@ -198,6 +199,7 @@ class EngineEvaluator {
       const Field field = static_cast<Field>(f);
       if (p.has(field) != snapshot_.has(field)) return false;
       if (!p.has(field) || is_transient(field)) continue;  // scratch, not state
+      if (kind_of(field) != FieldKind::real || is_particle_major(field)) continue;  // ids above
       for (int c = 0; c < components_of(field); ++c)
         if (std::memcmp(p.column(field, c), snapshot_.column(field, c), n * sizeof(double)) != 0)
           return false;

@@ -12,9 +12,11 @@ namespace {
 void check_names(const SchemeChoice& choice) {
   if (choice.dimension < 1 || choice.dimension > 3)
     throw InputError("dimension must be 1, 2 or 3 (got " + std::to_string(choice.dimension) + ")");
-  if (choice.scheme != "classic" && choice.scheme != "osph" && choice.scheme != "sphs")
-    throw InputError("SPH:scheme: unknown scheme '" + choice.scheme +
-                     "' (one of classic, osph, sphs)");
+  bool known = false;
+  for (const char* name : scheme_names) known = known || choice.scheme == name;
+  if (!known)
+    throw InputError("SPH:scheme: unknown scheme '" + choice.scheme + "' (one of " + scheme_list() +
+                     ")");
   if (!find_kernel(choice.kernel))
     throw InputError("SPH:kernel: unknown kernel '" + choice.kernel + "' (one of " +
                      kernel_names() + ")");

@@ -35,9 +35,10 @@ RunSetup make_run_setup(const RunSettings& rs) {
     s.ic = read_initial_conditions(ics.file, expected, fields);
     for (std::size_t d = 0; d < ics.box_size.size() && d < 3; ++d)
       s.ic.box.size[d] = ics.box_size[d];
-    for (std::size_t d = 0; d < ics.shift.size() && d < 3; ++d)
-      for (std::size_t i = 0; i < s.ic.gas.size(); ++i)
-        s.ic.gas.at(Field::position, i, static_cast<int>(d)) += ics.shift[d];
+    for (ParticleData* p : {&s.ic.gas, &s.ic.dark_matter})
+      for (std::size_t d = 0; d < ics.shift.size() && d < 3; ++d)
+        for (std::size_t i = 0; i < p->size(); ++i)
+          p->at(Field::position, i, static_cast<int>(d)) += ics.shift[d];
   }
   if (s.ic.box.dimension != dim)
     throw InputError(s.ic.source + ": dimension " + std::to_string(s.ic.box.dimension) +

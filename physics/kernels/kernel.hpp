@@ -16,19 +16,13 @@
 #include <cmath>
 
 #include "kernels/constexpr_math.hpp"
-#include "kernels/cubic.hpp"
-#include "kernels/hoct4.hpp"
-#include "kernels/quintic.hpp"
-#include "kernels/wendland.hpp"
+#include "kernels/kernel_registry.hpp"
 
 namespace sphs {
 
-using kernels::CubicKernel;
-using kernels::Hoct4Kernel;
-using kernels::QuinticKernel;
-using kernels::WendlandC2Kernel;
-using kernels::WendlandC4Kernel;
-using kernels::WendlandC6Kernel;
+#define SPHS_USE_KERNEL(name, K) using kernels::K;
+SPHS_KERNELS(SPHS_USE_KERNEL)
+#undef SPHS_USE_KERNEL
 
 // 1/H^n for n = Dim or Dim + 1, without pow().
 template <int Dim>

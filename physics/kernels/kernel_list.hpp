@@ -2,7 +2,7 @@
 // (for_each_kernel, dispatch_kernel) and a runtime descriptor table for the
 // plan printout (`sphs check`) and parameter validation.
 //
-// Runtime names: cubic quintic wendland_c2 wendland_c4 wendland_c6 hoct4 (contracts.md).
+// The kernels themselves are listed once, in kernel_registry.hpp.
 #pragma once
 
 #include <array>
@@ -21,8 +21,15 @@ struct KernelList {
   static constexpr std::size_t size = sizeof...(Ks);
 };
 
-using AllKernels = KernelList<CubicKernel, QuinticKernel, WendlandC2Kernel, WendlandC4Kernel,
-                              WendlandC6Kernel, Hoct4Kernel>;
+namespace kernels_detail {
+template <class First, class... Ks>
+KernelList<Ks...> drop_first(KernelList<First, Ks...>);
+}  // namespace kernels_detail
+
+#define SPHS_KERNEL_TYPE(name, K) , K
+using AllKernels =
+    decltype(kernels_detail::drop_first(KernelList<void SPHS_KERNELS(SPHS_KERNEL_TYPE)>{}));
+#undef SPHS_KERNEL_TYPE
 
 // Calls f(std::type_identity<K>{}) for every kernel K of a list, in list order.
 //   for_each_kernel([&](auto tag) { using K = typename decltype(tag)::type; ... });

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <vector>
 
 #include "particles/particle_fields.hpp"
@@ -168,6 +169,22 @@ class ParticleData {
           break;
       }
     }
+  }
+
+  // The values of field f as bytes, whatever its kind and layout (checkpoints,
+  // bitwise comparisons, and later the messages that carry particles between ranks).
+  std::span<const std::byte> raw(Field f) const {
+    assert(has(f));
+    const auto k = static_cast<std::size_t>(f);
+    switch (kind_of(f)) {
+      case FieldKind::real:
+        return std::as_bytes(std::span<const double>(real_[k]));
+      case FieldKind::int64:
+        return std::as_bytes(std::span<const std::int64_t>(int64_[k]));
+      case FieldKind::int8:
+        return std::as_bytes(std::span<const std::int8_t>(int8_[k]));
+    }
+    return {};
   }
 
   // Bytes actually allocated for particle fields (benchmarks report bytes/particle).

@@ -1,4 +1,4 @@
-# Command-line tests of the `sphs` executable (owner: foundation).
+# Command-line tests of the `sphs` executable.
 set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # sphs_cli_test(NAME ARGS a|b|c RC <0|1|2|nonzero|any> [STDOUT regex] [STDERR regex]
@@ -51,29 +51,34 @@ sphs_cli_test(check_bad_override ARGS check|${_data}/valid.yml|-P|SPH:kernel=gau
 sphs_cli_test(check_override_fixes_file ARGS check|${_data}/bad_range.yml|-P|SPH:CFL_condition=0.3
               RC any STDERR_NOT "CFL_condition")
 
-# Scene keys are validated against the selected scene (needs the built-in scenes).
-if(TARGET sphs_scene_parameters)
-  sphs_cli_test(check_unknown_scene_key
-                ARGS check|${_data}/bad_scene_key.yml RC 1 ONE_LINE
-                STDERR "bad_scene_key\\.yml:2: unknown parameter Scene:perturbaton \\(did you mean Scene:perturbation\\?\\)")
-endif()
+# Scene keys are validated against the selected scene.
+sphs_cli_test(check_unknown_scene_key
+              ARGS check|${_data}/bad_scene_key.yml RC 1 ONE_LINE
+              STDERR "bad_scene_key\\.yml:2: unknown parameter Scene:perturbaton \\(did you mean Scene:perturbation\\?\\)")
 
-# The bad-input catalogue (issue 2 item 7, issue 7 "Bad input"): one table row per case in
+# The bad-input catalogue: one table row per case in
 # bad_inputs.py, each run through the real `sphs run`/`sphs check` in a fresh folder.
 add_test(NAME cli.bad_inputs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py $<TARGET_FILE:sphs>
                  ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
 set_tests_properties(cli.bad_inputs PROPERTIES LABELS cli TIMEOUT 900)
 
-# The run summary's cost line (issue 6): present, positive, updates = sum of active per step.
+# The run summary's cost line: present, positive, updates = sum of active per step.
 add_test(NAME cli.run_cost
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_cost.py $<TARGET_FILE:sphs>
                  ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/run_cost)
 set_tests_properties(cli.run_cost PROPERTIES LABELS cli TIMEOUT 300)
 
-# The glass example relaxes (issue 6): TimeIntegration:velocity_damping_time in the kicks.
+# The glass example relaxes: TimeIntegration:velocity_damping_time in the kicks.
 add_test(NAME cli.glass_relaxation
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/glass_relaxation.py
                  $<TARGET_FILE:sphs> ${PROJECT_SOURCE_DIR}/examples
                  ${CMAKE_CURRENT_BINARY_DIR}/glass_relaxation)
 set_tests_properties(cli.glass_relaxation PROPERTIES LABELS cli TIMEOUT 600)
+
+# Dark matter before self-gravity: ballistic, in snapshots and restarts, read back; a run
+# without gas has no hydro tasks.
+add_test(NAME cli.dark_matter
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dark_matter.py $<TARGET_FILE:sphs>
+                 ${CMAKE_CURRENT_BINARY_DIR}/dark_matter)
+set_tests_properties(cli.dark_matter PROPERTIES LABELS cli TIMEOUT 300)

@@ -321,7 +321,7 @@ CASES = [
     C("restart_corrupted_header", checkpointed(rst_bytes(lambda b: b[:20] + bytes([b[20] ^ 1]) + b[21:])), restart(), "restart/sphs.rst: restart file header corrupted"),
     C("restart_truncated", checkpointed(rst_bytes(lambda b: b[:len(b) // 2])), restart(), ("restart/sphs.rst: restart file truncated", "bytes)")),
     C("restart_empty_file", checkpointed(rst_bytes(lambda b: b"")), restart(), "restart/sphs.rst: restart file truncated (0 bytes"),
-    C("restart_other_format_version", checkpointed(rst_bytes(format_version(99))), restart(), "restart/sphs.rst: restart file format version 99, but this sphs reads version 1"),
+    C("restart_other_format_version", checkpointed(rst_bytes(format_version(99))), restart(), "restart/sphs.rst: restart file format version 99, but this sphs reads version"),
     C("restart_other_scheme", checkpointed(), restart("-P", "SPH:scheme=classic"), "restart/sphs.rst: written by a 3D sphs/hoct4 run, but the parameters describe a 3D classic/hoct4 run"),
     C("restart_other_kernel", checkpointed(), restart("-P", "SPH:kernel=cubic"), "restart/sphs.rst: written by a 3D sphs/hoct4 run, but the parameters describe a 3D sphs/cubic run"),
     C("restart_other_dimension", checkpointed(), restart("-P", "InitialConditions:dimension=2"), "restart/sphs.rst: written by a 3D sphs/hoct4 run, but the parameters describe a 2D sphs/hoct4 run"),

@@ -1,4 +1,4 @@
-# Engine tests (owner: engine): space, task graph == brute force, determinism,
+# Engine tests: space, task graph == brute force, determinism,
 # overlap of loops, plan, limiter, rebuild criterion.
 foreach(_d 1 2 3)
   add_executable(test_engine_brute_force_${_d}d test_brute_force_${_d}d.cpp)
@@ -16,10 +16,16 @@ gtest_discover_tests(test_engine_timeline DISCOVERY_TIMEOUT 60)
 
 # The small-box harness through the engine (EngineEvaluator, engine/runner/engine_evaluator.hpp).
 add_executable(test_engine_harness test_harness_engine.cpp)
-target_link_libraries(test_engine_harness PRIVATE sphs_space sphs_tasks GTest::gtest_main)
+target_link_libraries(test_engine_harness PRIVATE sphs_driver GTest::gtest_main)
 gtest_discover_tests(test_engine_harness DISCOVERY_TIMEOUT 60)
 
 # TimeIntegration:conservative_pairs: momentum and mass to round-off on several bins.
 add_executable(test_engine_conservative_pairs test_conservative_pairs.cpp)
 target_link_libraries(test_engine_conservative_pairs PRIVATE sphs_engine_instances GTest::gtest_main)
 gtest_discover_tests(test_engine_conservative_pairs DISCOVERY_TIMEOUT 60)
+
+# Canonical order (shuffled ICs, restarts after rebuilds), species (dark matter beside
+# the gas, a run without gas), the time line.
+add_executable(test_engine_canonical_order test_canonical_order.cpp)
+target_link_libraries(test_engine_canonical_order PRIVATE sphs_engine_instances GTest::gtest_main)
+gtest_discover_tests(test_engine_canonical_order DISCOVERY_TIMEOUT 60)

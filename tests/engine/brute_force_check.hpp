@@ -10,6 +10,9 @@
 #include <string>
 
 #include "engine_test_util.hpp"
+#include "hydro/classic/classic_scheme.hpp"
+#include "hydro/osph/osph_scheme.hpp"
+#include "hydro/sphs/sphs_scheme.hpp"
 #include "kernels/kernel.hpp"
 #include "reference/brute_force.hpp"
 

@@ -1,4 +1,4 @@
-// TimeIntegration:conservative_pairs (engine_impl.hpp, CONSERVATIVE PAIRS): with
+// TimeIntegration:conservative_pairs (modules/hydro/conservative_pairs.hpp): with
 // particles on several time bins, total momentum (and, in a multimass SPHS box, total
 // mass) is conserved to round-off with the option on; with it off the same runs drift
 // by many orders of magnitude more (so the checks can fail). Multimass momentum also
@@ -19,7 +19,8 @@
 #include "engine_test_util.hpp"
 #include "hydro/classic/classic_scheme.hpp"
 #include "hydro/sphs/sphs_scheme.hpp"
-#include "runner/engine_impl.hpp"
+#include "memory_archive.hpp"
+#include "modules/hydro/make_engine.hpp"
 
 namespace sphs {
 namespace {
@@ -123,7 +124,7 @@ struct Drift {
   double mass = 0.0;      // |M_end - M_0| / M_0
   double energy = 0.0;    // (E_end - E_0) / E_0
   int bins = 0;           // time bins in use at the end
-  int wakeups = 0;        // particles woken by the limiter (at least; engine_impl.hpp)
+  int wakeups = 0;        // particles woken by the limiter (at least; modules/time_integration)
 };
 
 // Runs to time_end (every particle synchronised there) and measures the drift.
@@ -131,7 +132,9 @@ template <class Scheme>
 Drift run(const Scheme& scheme, const ParticleData& ic, bool conservative, int threads = 1,
           bool limiter = true) {
   const Box box = test::unit_box(2, true);
-  Engine<Scheme> sim(scheme, ic, box, settings(threads, conservative, limiter));
+  const auto engine =
+      make_hydro_engine(scheme, ParticleSet(ic), box, settings(threads, conservative, limiter));
+  Simulation& sim = *engine;
   sim.start(true);
   const Totals t0 = totals(sim.particles());
   Drift d;
@@ -147,7 +150,7 @@ Drift run(const Scheme& scheme, const ParticleData& ic, bool conservative, int t
   }
   const ParticleData& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
-    EXPECT_EQ(sim.ti_end()[i], sim.ti_current()) << "not synchronised at the end";
+    EXPECT_EQ(p.ti_end()[i], sim.ti_current()) << "not synchronised at the end";
   const Totals t1 = totals(p);
   d.momentum = std::hypot(t1.momentum[0] - t0.momentum[0], t1.momentum[1] - t0.momentum[1]) /
                t0.momentum_scale;
@@ -229,7 +232,7 @@ TEST(ConservativePairs, SphsMultimassMomentumOnOneBin) {
 // A limiter wake-up takes back part of a sleeping particle's opening kick after its
 // partners received their share of its pairs; with the option the undo is given back at
 // the shortened step's close and the pairs' share taken back pair by pair
-// (engine_impl.hpp, CONSERVATIVE PAIRS). SPHS with fixed and with exchanged masses
+// (modules/hydro/conservative_pairs.hpp). SPHS with fixed and with exchanged masses
 // streaming through bands of bins: round-off with and without the limiter (a one-sided
 // undo, as without the wake-up correction, leaves 3e-5 here).
 template <class Scheme>
@@ -259,42 +262,16 @@ TEST(ConservativePairs, SphsLimiterWakeUpsConserve) {
   check_wake_ups("sphs multimass", SphsBands(params, EquationOfState::ideal_gas(5.0 / 3.0)));
 }
 
-// In-memory checkpoint (the restart file's framing is tested in tests/restart).
-class MemoryWriter final : public StateWriter {
- public:
-  std::vector<char> bytes;
-  void write_bytes(const void* data, std::size_t n) override {
-    const char* c = static_cast<const char*>(data);
-    bytes.insert(bytes.end(), c, c + n);
-  }
-};
-class MemoryReader final : public StateReader {
- public:
-  explicit MemoryReader(const std::vector<char>& bytes) : bytes_(bytes) {}
-  void read_bytes(void* data, std::size_t n) override {
-    if (n == 0) return;  // (an empty vector: data may be null)
-    if (n > remaining()) fail("cut short");
-    std::memcpy(data, bytes_.data() + at_, n);
-    at_ += n;
-  }
-  std::uint64_t remaining() const override { return bytes_.size() - at_; }
-  const std::string& source() const override { return name_; }
-
- private:
-  const std::vector<char>& bytes_;
-  std::size_t at_ = 0;
-  std::string name_ = "memory";
-};
-
 // A checkpoint taken while woken particles wait for the close of their shortened steps
-// (their pair corrections pending: engine_impl.hpp wake_excess_) continues bit for bit.
+// (their pair corrections pending: Field::wake_excess) continues bit for bit.
 TEST(ConservativePairs, CheckpointWithPendingWakeUpsContinuesBitwise) {
   SphsParameters params;
   params.mass_dissipation = true;
   const SphsBands scheme(params, EquationOfState::ideal_gas(5.0 / 3.0));
   const ParticleData ic = streaming_initial_conditions(scheme.fields());
   const Box box = test::unit_box(2, true);
-  Engine<SphsBands> first(scheme, ic, box, settings(1, true));
+  const auto first_engine = make_hydro_engine(scheme, ParticleSet(ic), box, settings(1, true));
+  Simulation& first = *first_engine;
   first.start(true);
   auto pending = [](const ParticleData& p) {
     int n = 0;
@@ -303,11 +280,12 @@ TEST(ConservativePairs, CheckpointWithPendingWakeUpsContinuesBitwise) {
   };
   while (!first.finished() && pending(first.particles()) == 0) first.step();
   ASSERT_GT(pending(first.particles()), 0) << "no wake-up: the test checks nothing";
-  MemoryWriter out;
+  test::MemoryWriter out;
   first.save_state(out);
   while (!first.finished()) first.step();
-  Engine<SphsBands> second(scheme, ic, box, settings(1, true));
-  MemoryReader in(out.bytes);
+  const auto second_engine = make_hydro_engine(scheme, ParticleSet(ic), box, settings(1, true));
+  Simulation& second = *second_engine;
+  test::MemoryReader in(out.bytes);
   second.restore_state(in);
   while (!second.finished()) second.step();
   test::expect_bitwise_equal(first.particles(), second.particles(),
@@ -321,7 +299,8 @@ void expect_thread_independent(const Scheme& scheme, const ParticleData& ic, int
   const Box box = test::unit_box(2, true);
   ParticleData out[2];
   for (int threads : {1, 2}) {
-    Engine<Scheme> sim(scheme, ic, box, settings(threads, true));
+    const auto engine = make_hydro_engine(scheme, ParticleSet(ic), box, settings(threads, true));
+    Simulation& sim = *engine;
     sim.start(true);
     for (int s = 0; (steps == 0 || s < steps) && !sim.finished(); ++s) sim.step();
     out[threads - 1] = sim.particles();

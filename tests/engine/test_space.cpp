@@ -1,10 +1,12 @@
-// Space: cells own contiguous ranges, task cells respect cell_split_size, the
-// interaction lists hold every pair within reach (all periodic images, each
-// (cj, shift) once, symmetric) and do not depend on the number of threads, the
-// top grid stays populated for small supports, and the rebuild criterion is exact.
+// Space: cells own contiguous ranges of every species, task cells respect
+// cell_split_size, the interaction lists hold every pair within reach (all periodic
+// images, each (cj, shift) once, symmetric) and do not depend on the number of
+// threads, the top grid stays populated for small supports, the rebuild criterion is
+// exact, and the order is canonical (independent of the input order).
 #include <gtest/gtest.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -33,6 +35,13 @@ ParticleData clustered(int dim, std::size_t n, unsigned seed, double h_bg, doubl
   return p;
 }
 
+// The space's rebuild of a gas-only set, in place.
+void rebuild_gas(Space& space, ParticleData& p, const Box& box, const SpaceSettings& s) {
+  ParticleSet set(std::move(p));
+  space.rebuild(set, box, s);
+  p = std::move(set.gas());
+}
+
 Box box_of(int dim, bool periodic) {
   Box b;
   b.dimension = dim;
@@ -49,7 +58,7 @@ std::vector<Located> locate(const Space& s, std::size_t n) {
   for (std::size_t t = 0; t < s.task_cells().size(); ++t)
     for (int b : s.blocks(static_cast<int>(t))) {
       const Cell& c = s.cell(b);
-      for (std::size_t i = c.begin; i < c.end; ++i) at[i] = {static_cast<int>(t), b};
+      for (std::size_t i = c.gas().begin; i < c.gas().end; ++i) at[i] = {static_cast<int>(t), b};
     }
   return at;
 }
@@ -63,16 +72,20 @@ void check_structure(const Space& s, std::size_t n, int split) {
   for (std::size_t k = 0; k < s.cells().size(); ++k) {
     const Cell& c = s.cells()[k];
     if (c.child_count == 0) continue;
-    std::size_t next = c.begin;
-    for (int ch = 0; ch < c.child_count; ++ch) {
-      const Cell& child = s.cell(c.children[ch]);
-      EXPECT_EQ(child.begin, next) << "children must tile the parent's range";
-      EXPECT_EQ(child.parent, static_cast<int>(k));
-      next = child.end;
+    for (Species sp : all_species()) {
+      std::size_t next = c.range(sp).begin;
+      for (int ch = 0; ch < c.child_count; ++ch) {
+        const Cell& child = s.cell(c.children[ch]);
+        EXPECT_EQ(child.range(sp).begin, next) << "children must tile the parent's range";
+        EXPECT_EQ(child.parent, static_cast<int>(k));
+        next = child.range(sp).end;
+      }
+      EXPECT_EQ(next, c.range(sp).end);
     }
-    EXPECT_EQ(next, c.end);
   }
-  for (int t : s.task_cells()) EXPECT_LE(s.cell(t).count(), static_cast<std::size_t>(split));
+  for (int t : s.task_cells())
+    for (Species sp : all_species())
+      EXPECT_LE(s.cell(t).range(sp).count(), static_cast<std::size_t>(split));
 }
 
 // Every pair (i, j, image) with r < max(H_i, H_j) must be in the lists.
@@ -87,7 +100,8 @@ void check_complete(const Space& s, const ParticleData& p, const Box& box) {
   };
   for (std::size_t t = 0; t < s.task_cells().size(); ++t) {
     const auto list = s.interactions(static_cast<int>(t));
-    ASSERT_FALSE(list.empty());
+    ASSERT_EQ(list.empty(), s.cell(s.task_cells()[t]).gas().empty()) << "lists are the gas's";
+    if (list.empty()) continue;
     EXPECT_TRUE(s.is_self(static_cast<int>(t), list[0])) << "self first";
     for (const Interaction& in : list) {
       const auto k = key(static_cast<int>(t), in.cj, in.shift);
@@ -141,7 +155,7 @@ TEST_P(SpaceGeometry, ListsHoldEveryPairWithinReach) {
   s.block_size = 6;
   Space space;
   const Box box = box_of(dim, periodic);
-  space.rebuild(p, box, s);
+  rebuild_gas(space, p, box, s);
   check_structure(space, n, s.cell_split_size);
   check_complete(space, p, box);
 }
@@ -155,7 +169,7 @@ TEST_P(SpaceGeometry, FewTopCellsGiveDistinctImages) {
   s.block_size = 5;
   Space space;
   const Box box = box_of(dim, periodic);
-  space.rebuild(p, box, s);
+  rebuild_gas(space, p, box, s);
   EXPECT_LE(space.top_dims()[0], 2);
   check_structure(space, p.size(), s.cell_split_size);
   check_complete(space, p, box);
@@ -171,7 +185,7 @@ TEST(SpaceRebuild, CriterionIsExact) {
   s.block_size = 8;
   Space space;
   const Box box = box_of(3, true);
-  space.rebuild(p, box, s);
+  rebuild_gas(space, p, box, s);
   EXPECT_FALSE(space.needs_rebuild(p));
   const auto at = locate(space, p.size());
   for (std::size_t i : {std::size_t{0}, std::size_t{17}, p.size() - 1}) {
@@ -215,7 +229,7 @@ TEST(SpaceRebuild, SmallSupportsStillGivePopulatedTaskCells) {
   SpaceSettings s;  // cell_split_size 400
   Space space;
   const Box box = box_of(3, true);
-  space.rebuild(p, box, s);
+  rebuild_gas(space, p, box, s);
   check_structure(space, p.size(), s.cell_split_size);
   // Reach-wide cells would be 6 per side (~19 particles each).
   const double mean = double(p.size()) / double(space.task_cells().size());
@@ -234,8 +248,8 @@ TEST(SpaceRebuild, ListsDoNotDependOnThreads) {
   const Box box = box_of(3, true);
   Space one, two;
   ParticleData p1 = p, p2 = p;
-  tbb::task_arena(1).execute([&] { one.rebuild(p1, box, s); });
-  tbb::task_arena(2).execute([&] { two.rebuild(p2, box, s); });
+  tbb::task_arena(1).execute([&] { rebuild_gas(one, p1, box, s); });
+  tbb::task_arena(2).execute([&] { rebuild_gas(two, p2, box, s); });
   ASSERT_GT(one.task_cells().size(), 8u);
   ASSERT_EQ(one.task_cells(), two.task_cells());
   ASSERT_EQ(one.interaction_count(), two.interaction_count());
@@ -258,24 +272,81 @@ TEST(SpaceRebuild, ListsDoNotDependOnThreads) {
   }
 }
 
-TEST(SpaceRebuild, SortIsStableAndComplete) {
+// Canonical order: the tree depends on the positions only, and inside a block the
+// particles are sorted by id, so a shuffled copy of the same particles gives the same
+// order, the same cells (keys) and the same lists.
+TEST(SpaceRebuild, OrderIsCanonical) {
   ParticleData p = clustered(2, 400, 5u, 0.1, 0.01);
+  ParticleData shuffled = p;
+  std::vector<std::size_t> perm(p.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) perm[k] = k;
+  std::shuffle(perm.begin(), perm.end(), std::mt19937_64(3u));
+  shuffled.permute(perm);
   SpaceSettings s;
   s.cell_split_size = 30;
-  Space space;
-  const auto order = space.rebuild(p, box_of(2, false), s);
-  std::vector<int> seen(p.size(), 0);
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    EXPECT_EQ(p.id()[k], static_cast<std::int64_t>(order[k] + 1));
-    ++seen[order[k]];
+  Space one, two;
+  rebuild_gas(one, p, box_of(2, false), s);
+  rebuild_gas(two, shuffled, box_of(2, false), s);
+  std::vector<int> seen(p.size() + 1, 0);
+  for (std::size_t k = 0; k < p.size(); ++k) ++seen[static_cast<std::size_t>(p.id()[k])];
+  for (std::size_t k = 1; k < seen.size(); ++k) EXPECT_EQ(seen[k], 1) << "id " << k;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    ASSERT_EQ(p.id()[k], shuffled.id()[k]) << "particle order depends on the input order";
+  for (std::size_t t = 0; t < one.task_cells().size(); ++t)
+    for (int b : one.blocks(static_cast<int>(t))) {
+      const Cell& c = one.cell(b);
+      for (std::size_t i = c.gas().begin + 1; i < c.gas().end; ++i)
+        EXPECT_LT(p.id()[i - 1], p.id()[i]) << "a block is not sorted by id";
+    }
+  ASSERT_EQ(one.cells().size(), two.cells().size());
+  for (std::size_t k = 0; k < one.cells().size(); ++k)
+    EXPECT_EQ(one.cells()[k].key, two.cells()[k].key);
+  ASSERT_EQ(one.interaction_count(), two.interaction_count());
+  ASSERT_EQ(one.block_pair_count(), two.block_pair_count());
+  // Lists in key order: self first, then ascending keys of cj.
+  for (std::size_t t = 0; t < one.task_cells().size(); ++t) {
+    const auto list = one.interactions(static_cast<int>(t));
+    for (std::size_t k = 2; k < list.size(); ++k)
+      EXPECT_LE(one.cell(list[k - 1].cj).key, one.cell(list[k].cj).key);
   }
-  for (int v : seen) EXPECT_EQ(v, 1);
-  // Within one block the original order is kept (stable sort).
+}
+
+// Gas and dark matter share one tree: every cell holds a range of each species, the
+// ranges tile, every particle is in exactly one block, task cells split on the count
+// of any one species, and the hydro lists see the gas only.
+TEST(SpaceRebuild, SpeciesShareOneTree) {
+  ParticleSet set(clustered(3, 600, 17u, 0.12, 0.01));
+  ParticleData dm = clustered(3, 900, 19u, 0.1, 0.01);
+  for (std::size_t i = 0; i < dm.size(); ++i) dm.id()[i] += 10000;
+  set.dark_matter() = dm;
+  SpaceSettings s;
+  s.cell_split_size = 50;
+  s.block_size = 8;
+  Space space;
+  const Box box = box_of(3, true);
+  space.rebuild(set, box, s);
+  check_structure(space, set.gas().size(), s.cell_split_size);
+  for (int t : space.task_cells())
+    EXPECT_LE(space.cell(t).range(Species::dark_matter).count(),
+              static_cast<std::size_t>(s.cell_split_size));
+  std::vector<int> dm_in(set.dark_matter().size(), 0);
   for (std::size_t t = 0; t < space.task_cells().size(); ++t)
     for (int b : space.blocks(static_cast<int>(t))) {
-      const Cell& c = space.cell(b);
-      for (std::size_t i = c.begin + 1; i < c.end; ++i) EXPECT_LT(order[i - 1], order[i]);
+      const ParticleRange r = space.cell(b).range(Species::dark_matter);
+      for (std::size_t i = r.begin; i < r.end; ++i) {
+        ++dm_in[i];
+        for (int d = 0; d < 3; ++d) {  // inside the block's region
+          const double x = set.dark_matter().at(Field::position, i, d);
+          EXPECT_GE(x, space.cell(b).loc[d]);
+          EXPECT_LE(x, space.cell(b).loc[d] + space.cell(b).width[d]);
+        }
+        if (i > r.begin) {
+          EXPECT_LT(set.dark_matter().id()[i - 1], set.dark_matter().id()[i]);
+        }
+      }
     }
+  for (int v : dm_in) EXPECT_EQ(v, 1);
+  check_complete(space, set.gas(), box);
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 
 #include "bitwise_equal.hpp"
 #include "engine_test_util.hpp"
-#include "runner/engine_impl.hpp"
+#include "hydro/classic/classic_scheme.hpp"
+#include "modules/hydro/make_engine.hpp"
 #include "task_graph.hpp"
 #include "task_profile.hpp"
 
@@ -14,6 +15,18 @@ namespace sphs {
 namespace {
 
 using test::Layout;
+
+// The id of the task type or subtype called `name` (-1: none).
+int type_named(const TaskNames& names, const char* name) {
+  for (std::size_t k = 0; k < names.types.size(); ++k)
+    if (names.types[k] == name) return static_cast<int>(k);
+  return -1;
+}
+int subtype_named(const TaskNames& names, const char* name) {
+  for (std::size_t k = 0; k < names.subtypes.size(); ++k)
+    if (names.subtypes[k] == name) return static_cast<int>(k);
+  return -1;
+}
 
 SchemeChoice choice_of(int dim, const char* scheme, const char* kernel) {
   SchemeChoice c;
@@ -68,7 +81,9 @@ TEST(EngineGraph, DensityAndForceTasksOverlap) {
   es.space.cell_split_size = 32;
   auto sim = make_simulation(c, ic, box, es);
   sim->start(true);
-  const TaskNames names = engine_tasks::names();
+  const TaskNames& names = sim->task_names();
+  const int self = type_named(names, "self"), pair = type_named(names, "pair");
+  const int density = subtype_named(names, "density");
   bool overlap = false;
   for (int attempt = 0; attempt < 6 && !overlap; ++attempt) {
     TaskProfile profile;
@@ -78,8 +93,8 @@ TEST(EngineGraph, DensityAndForceTasksOverlap) {
     const auto records = profile.records();
     std::vector<TaskRecord> dens, force;
     for (const TaskRecord& r : records) {
-      if (r.type != engine_tasks::self && r.type != engine_tasks::pair) continue;
-      (r.subtype == engine_tasks::density ? dens : force).push_back(r);
+      if (r.type != self && r.type != pair) continue;
+      (r.subtype == density ? dens : force).push_back(r);
     }
     ASSERT_FALSE(dens.empty());
     ASSERT_FALSE(force.empty());
@@ -107,11 +122,12 @@ TEST(EngineGraph, PlanHoldsOnlyTheNeededTaskTypes) {
       es.time.limiter = limiter;
       auto sim = make_simulation(c, ic, box, es);
       sim->start(true);
+      const TaskNames& names = sim->task_names();
       bool has_gradient = false, has_extra = false, has_limiter = false;
       for (const Task& t : sim->graph().tasks()) {
-        has_gradient |= t.subtype == engine_tasks::gradient;
-        has_extra |= t.type == engine_tasks::extra_ghost;
-        has_limiter |= t.type == engine_tasks::limiter;
+        has_gradient |= t.subtype == subtype_named(names, "gradient");
+        has_extra |= t.type == type_named(names, "extra_ghost");
+        has_limiter |= t.type == type_named(names, "limiter");
       }
       const bool want_gradient = std::string(scheme) == "sphs";
       EXPECT_EQ(has_gradient, want_gradient) << scheme;
@@ -149,7 +165,8 @@ TEST(EngineLimiter, ShortStepWakesSleepingNeighboursWithinOneStep) {
   Controlled::hot_id = 450;
   Controlled::hot_fraction = 0.5;  // bin 1 while the others sit on bin 0
   EngineSettings es = settings_for(2, 20);
-  Engine<Controlled> sim(scheme, ic, box, es);
+  const auto engine = make_hydro_engine(scheme, ParticleSet(ic), box, es);
+  Simulation& sim = *engine;
   sim.start(true);
   // Step 1 at dt_max / 2: only the hot particle is active. Its step now drops 64-fold.
   Controlled::hot_fraction = 0.5 / 64.0;
@@ -178,7 +195,7 @@ TEST(EngineLimiter, ShortStepWakesSleepingNeighboursWithinOneStep) {
     // Woken: bin within 2 of the hot particle, step ends at the next multiple of it.
     EXPECT_GE(p.time_bin()[i], hot_bin - 2) << "neighbour id " << p.id()[i] << " still asleep";
     EXPECT_EQ(p.wakeup()[i], 1);
-    EXPECT_LE(sim.ti_end()[i] - sim.ti_current(),
+    EXPECT_LE(p.ti_end()[i] - sim.ti_current(),
               integertime_t{1} << (es.time.max_bin - (hot_bin - 2)));
     woken += p.time_bin()[i] >= hot_bin - 2;
   }
@@ -205,7 +222,8 @@ TEST(EngineRebuild, RebuildsExactlyWhenParticlesPassTheMargin) {
   Controlled::hot_id = -1;
   Controlled::base_dt = 1e-2;
   EngineSettings es = settings_for(2, 20);
-  Engine<Controlled> sim(scheme, ic, box, es);
+  const auto engine = make_hydro_engine(scheme, ParticleSet(ic), box, es);
+  Simulation& sim = *engine;
   sim.start(true);
   const std::size_t r0 = sim.rebuild_count();
   double margin = 1e300;

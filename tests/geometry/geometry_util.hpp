@@ -85,7 +85,7 @@ inline ParticleData run_to_end(const SchemeChoice& choice, const InitialConditio
   auto sim = make_simulation(choice, ic.gas, ic.box, es);
   sim->start(ic.thermal_column());
   while (!sim->finished()) sim->step();
-  ParticleData out = sim->synchronised_state(sim->time());
+  ParticleData out = sim->synchronised_state(sim->time()).gas();
   info.steps = sim->steps_done();
   info.rebuilds = sim->rebuild_count();
   info.task_cells = sim->space().task_cells().size();

@@ -126,7 +126,7 @@ void check_nested_lattice(const SchemeChoice& choice, const NestedLattice& g, un
   std::cout << "10 steps: " << work.candidates << " distances for " << work.interactions
             << " pairs (ratio " << pruning << ")\n";
   EXPECT_LT(pruning, bound.distances_per_pair);
-  const ParticleData now = sim->synchronised_state(sim->time());
+  const ParticleData now = sim->synchronised_state(sim->time()).gas();
   ASSERT_TRUE(all_finite(now, Dim));
   const auto [h_lo2, h_hi2] = h_range(now);
   EXPECT_GE(h_hi2 / h_lo2, 1e4);

@@ -72,7 +72,8 @@ ParticleData tiled(const ParticleData& p, int dim, int copies) {
       const std::size_t k = static_cast<std::size_t>(c) * n + i;
       for (std::size_t f = 0; f < field_count; ++f) {
         const Field field = static_cast<Field>(f);
-        if (!p.has(field) || is_particle_major(field)) continue;  // those are scratch
+        if (!p.has(field) || is_particle_major(field) || kind_of(field) != FieldKind::real)
+          continue;  // scratch, and the time line (set by the engine)
         for (int m = 0; m < components_of(field); ++m) out.at(field, k, m) = p.at(field, i, m);
       }
       for (int d = 0; d < dim; ++d)
@@ -138,7 +139,7 @@ void run_case(const Case& c) {
   // engine's synchronised state against the reference at the same positions.
   sim->start(true);
   for (int s = 0; s < 5; ++s) sim->step();
-  const ParticleData now = sim->synchronised_state(sim->time());
+  const ParticleData now = sim->synchronised_state(sim->time()).gas();
   ASSERT_TRUE(all_finite(now, Dim));
   const ReferenceDifferences d2 =
       compare_with_brute_force(scheme, now, tiled(now, Dim, copies), big, es.smoothing);

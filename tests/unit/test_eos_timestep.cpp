@@ -104,7 +104,6 @@ TEST(KickDrift, LeapfrogOfAConstantAcceleration) {
   initialise_kick_state<1>(p, 0);
   p.at(Field::acceleration, 0, 0) = -2.0;
   p.at(Field::entropy_rate, 0) = 0.25;
-  p.at(Field::smoothing_length_rate, 0) = 0.01;
   const double dt = 0.1;
   double t = 0.0;
   for (int step = 0; step < 10; ++step) {
@@ -121,10 +120,22 @@ TEST(KickDrift, LeapfrogOfAConstantAcceleration) {
   EXPECT_NEAR(p.at(Field::velocity, 0, 0), 0.5 - 2.0 * t, 1e-13);
   EXPECT_NEAR(p.at(Field::velocity_full, 0, 0), 0.5 - 2.0 * t, 1e-13);
   EXPECT_NEAR(p.at(Field::entropy, 0), 2.0 + 0.25 * t, 1e-13);
-  // H grows as exp(int Hdot/H dt) at fixed Hdot/H per drift; rho as H^-1 (1D).
-  const double H = p.at(Field::smoothing_length, 0);
-  EXPECT_GT(H, 0.1);
-  EXPECT_NEAR(p.at(Field::density, 0) * H, 3.0 * 0.1, 1e-13);
+  // H and rho are not predicted by the drift (kick_drift.hpp): they stay those of the
+  // last density loop.
+  EXPECT_EQ(p.at(Field::smoothing_length, 0), 0.1);
+  EXPECT_EQ(p.at(Field::density, 0), 3.0);
+}
+
+// The kick integrates the sum of the acceleration terms: hydro alone is that term
+// exactly; without any term (collisionless particles without gravity) it is zero.
+TEST(KickDrift, AccelerationTerms) {
+  ParticleData p(1);
+  p.at(Field::acceleration, 0, 1) = -0.3;
+  EXPECT_EQ(p.acceleration_terms().size(), 1u);
+  EXPECT_EQ(kick_acceleration(p, 0, 1), -0.3);
+  ParticleData dm(1, collisionless_fields());
+  EXPECT_TRUE(dm.acceleration_terms().empty());
+  EXPECT_EQ(kick_acceleration(dm, 0, 0), 0.0);
 }
 
 TEST(KickDrift, EntropyFloor) {
