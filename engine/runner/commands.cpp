@@ -148,28 +148,30 @@ int command_ic(const Parameters& params, const std::filesystem::path& output_fil
   // (and converged H) are computed first and u = u(rho, A) is written; for P the
   // engine's start-up sets A from the scheme's pressure first (ThermalColumn).
   std::vector<double> u;
-  ParticleData gas;
+  ParticleSet particles;
   const ThermalColumn column = s.ic.thermal_column();
-  if (column == ThermalColumn::internal_energy) {
-    gas = std::move(s.ic.gas);
-    const double* A = gas.column(Field::entropy);
-    u.assign(A, A + gas.size());
+  if (column == ThermalColumn::internal_energy || s.ic.gas.size() == 0) {
+    particles = s.ic.particles();
+    if (s.ic.gas.size() > 0) {
+      const double* A = particles.gas().column(Field::entropy);
+      u.assign(A, A + particles.gas().size());
+    }
   } else {
-    auto sim = make_simulation(s.choice, std::move(s.ic.gas), s.ic.box, s.settings);
+    auto sim = make_simulation(s.choice, s.ic.particles(), s.ic.box, s.settings);
     if (column == ThermalColumn::pressure)
       sim->start(column);  // predicted fields are left as at step 0 by kick1
     else
       sim->compute_hydro();
-    gas = sim->particles();
-    u = internal_energies(gas, s.choice.eos);
+    particles = sim->particle_set();
+    u = internal_energies(particles.gas(), s.choice.eos);
   }
-  const std::filesystem::path written = write_snapshot(meta, gas, u);
+  const std::filesystem::path written = write_snapshot(meta, particles, u);
   std::error_code ec;
   std::filesystem::rename(written, out, ec);
   if (ec)
     throw InputError(out.string() + ": cannot write the initial conditions (" + ec.message() + ")");
   std::filesystem::remove(xdmf_path(meta), ec);
-  std::cout << "wrote " << gas.size() << " particles to " << out.string() << "\n";
+  std::cout << "wrote " << particles.total() << " particles to " << out.string() << "\n";
   return 0;
 }
 
