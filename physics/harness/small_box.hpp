@@ -24,9 +24,11 @@
 //
 // EXTENSION POINT (engine): the loops are evaluated by an Evaluator policy, the
 // second template parameter. BruteForceEvaluator (the O(N^2) reference) is the
-// default. The engine's EngineEvaluator (engine/runner/engine_evaluator.hpp) runs
-// the real task graph with the same three member templates (density / gradient /
-// force, signatures below): SmallBox<Scheme, EngineEvaluator>
+// default. CellGridEvaluator (reference/cell_grid.hpp) finds the same pairs and
+// images through a grid of cells, O(N N_H), for boxes of 10^4 particles
+// (tests/schemes). The engine's EngineEvaluator (engine/runner/engine_evaluator.hpp)
+// runs the real task graph with the same three member templates (density /
+// gradient / force, signatures below): SmallBox<Scheme, EngineEvaluator>
 // (tests/engine/test_harness_engine.cpp compares the two).
 #pragma once
 
@@ -34,13 +36,14 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <random>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "eos/equation_of_state.hpp"
+#include "harness/particle_sets.hpp"
 #include "hydro/scheme_concept.hpp"
 #include "particles/box.hpp"
 #include "particles/particle_data.hpp"
@@ -49,8 +52,6 @@
 #include "timestep/kick_drift.hpp"
 
 namespace sphs {
-
-using Vec3 = std::array<double, 3>;
 
 // The loop evaluator the harness uses by default: brute_force.hpp.
 struct BruteForceEvaluator {
@@ -94,31 +95,12 @@ class SmallBox {
   // [-amplitude, +amplitude] x spacing (wrapped in a periodic box, clamped
   // inside a closed one).
   SmallBox& perturbed_lattice(int n, double amplitude, std::uint64_t seed) {
-    std::size_t N = 1;
-    for (int d = 0; d < Dim; ++d) N *= static_cast<std::size_t>(n);
-    std::vector<Vec3> x(N, Vec3{0.0, 0.0, 0.0});
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(-amplitude, amplitude);
-    for (std::size_t k = 0; k < N; ++k) {
-      std::size_t code = k;
-      for (int d = 0; d < Dim; ++d) {
-        const double dx = box_.size[d] / n;
-        const double shift = amplitude > 0.0 ? u(rng) : 0.0;
-        x[k][d] = place((static_cast<double>(code % n) + 0.5 + shift) * dx, d);
-        code /= n;
-      }
-    }
-    return from_positions(x);
+    return from_positions(particle_sets::perturbed_lattice(box_, n, amplitude, seed));
   }
 
   // N particles uniformly at random in the box.
   SmallBox& random(std::size_t N, std::uint64_t seed) {
-    std::vector<Vec3> x(N, Vec3{0.0, 0.0, 0.0});
-    std::mt19937_64 rng(seed);
-    for (std::size_t k = 0; k < N; ++k)
-      for (int d = 0; d < Dim; ++d)
-        x[k][d] = place(std::uniform_real_distribution<double>(0.0, box_.size[d])(rng), d);
-    return from_positions(x);
+    return from_positions(particle_sets::random(box_, N, seed));
   }
 
   // Given positions (and optionally masses; default: equal masses, total mass = volume,
@@ -131,6 +113,28 @@ class SmallBox {
         throw std::invalid_argument("SmallBox::from_arrays: masses and positions differ in size");
       for (std::size_t i = 0; i < masses.size(); ++i) p_.at(Field::mass, i) = masses[i];
     }
+    return *this;
+  }
+
+  // A copy of an existing particle set, e.g. another box's state to be run by a
+  // second scheme or evaluator. It must carry every field this scheme needs. Its
+  // H is the start of the next H iteration when every H > 0 (else the guess);
+  // its density (where > 0, else 1) is the target density of set_pressure.
+  SmallBox& from_particles(const ParticleData& particles) {
+    const FieldSet needed = scheme_.fields();
+    for (std::size_t f = 0; f < field_count; ++f)
+      if (needed.contains(static_cast<Field>(f)) && !particles.has(static_cast<Field>(f)))
+        throw std::invalid_argument("SmallBox::from_particles: the particles lack field " +
+                                    std::string(name_of(static_cast<Field>(f))));
+    p_ = particles;
+    target_density_.resize(p_.size());
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const double rho = p_.at(Field::density, i);
+      target_density_[i] = rho > 0.0 ? rho : 1.0;
+    }
+    h_given_ = p_.size() > 0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      h_given_ = h_given_ && p_.at(Field::smoothing_length, i) > 0.0;
     return *this;
   }
 
@@ -194,6 +198,21 @@ class SmallBox {
     if (!h_given_) guess_smoothing_lengths();
     h_given_ = true;  // later calls start from the converged H
     last_ = evaluator_.template density<Dim>(scheme_, p_, box_, settings_);
+    return last_;
+  }
+  // Density loop at the current H (the guess unless given), without iterating
+  // H: the lattice sampling error of a kernel at a stated H, or the density-loop
+  // fields after a change at fixed H. The H iteration's convergence test with an
+  // infinite tolerance accepts the first H, so every evaluator supports it.
+  BruteForceCounts density_at_fixed_h() {
+    if (!h_given_) guess_smoothing_lengths();
+    h_given_ = true;
+    SmoothingLengthSettings fixed = settings_;
+    fixed.tolerance = std::numeric_limits<double>::infinity();
+    fixed.h_min = 0.0;
+    fixed.h_max = std::numeric_limits<double>::infinity();
+    fixed.max_iterations = 1;
+    last_ = evaluator_.template density<Dim>(scheme_, p_, box_, fixed);
     return last_;
   }
   LoopCounts gradient() {
@@ -274,18 +293,13 @@ class SmallBox {
   }
 
  private:
-  double place(double x, int d) const {
-    if (box_.periodic) return box_.wrap(x, d);
-    const double L = box_.size[d];
-    return x < 0.0 ? 0.0 : (x >= L ? std::nextafter(L, 0.0) : x);
-  }
-
   SmallBox& from_positions(const std::vector<Vec3>& x) {
     p_ = ParticleData(x.size(), scheme_.fields());
     target_density_.assign(x.size(), 1.0);
     const double m = box_.volume() / static_cast<double>(x.size());  // rho = 1 by default
     for (std::size_t i = 0; i < x.size(); ++i) {
-      for (int d = 0; d < Dim; ++d) p_.at(Field::position, i, d) = place(x[i][d], d);
+      for (int d = 0; d < Dim; ++d)
+        p_.at(Field::position, i, d) = particle_sets::place(box_, x[i][d], d);
       p_.at(Field::mass, i) = m;
       p_.at(Field::density, i) = 1.0;
       p_.id()[i] = static_cast<std::int64_t>(i + 1);

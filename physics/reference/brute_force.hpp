@@ -22,7 +22,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +31,7 @@
 #include "hydro/scheme_concept.hpp"
 #include "particles/box.hpp"
 #include "particles/particle_data.hpp"
+#include "reference/h_iteration.hpp"
 #include "smoothing_length/smoothing_length.hpp"
 #include "support/errors.hpp"
 
@@ -114,6 +114,34 @@ struct AllActive {
   bool operator()(std::size_t) const { return true; }
 };
 
+namespace reference_detail {
+
+// The H iteration of the density loop (smoothing_length.hpp) over any way of
+// evaluating the loop: gather_pending(pending) resets and gathers, at their
+// current H, the particles i with pending(i), and returns its LoopCounts. The
+// brute force below and the cell grid (cell_grid.hpp) share it, so they stop
+// the iteration at the same H up to the rounding of their sums. The
+// bookkeeping is in HIterationSet (h_iteration.hpp).
+template <int Dim, HydroScheme S, class IsActive, class GatherPending>
+BruteForceCounts iterate_density(const S& scheme, ParticleData& p, const Box& box,
+                                 const SmoothingLengthSettings& settings, IsActive& is_active,
+                                 GatherPending&& gather_pending) {
+  HIterationSet set(p, box, settings, self_neighbours<Dim, typename S::Kernel>(), S::Kernel::name);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (is_active(i)) set.add(i);
+  BruteForceCounts out;
+  while (!set.done()) {
+    check_reach<Dim>(p, box, DensityLoop::name);
+    out.density += gather_pending([&](std::size_t i) { return set.pending(i); });
+    ++out.density_passes;
+    for (std::size_t i : set.step()) scheme.finish(DensityLoop{}, p, i);
+  }
+  out.particles_at_h_limit = set.at_limit();
+  return out;
+}
+
+}  // namespace reference_detail
+
 // Density loop with the full H iteration; finish(DensityLoop) for each active
 // particle once its H has converged. Starting H: Field::smoothing_length
 // (must be > 0; see smoothing_length_guess).
@@ -122,59 +150,10 @@ BruteForceCounts brute_force_density(const S& scheme, ParticleData& p, const Box
                                      const SmoothingLengthSettings& settings,
                                      IsActive is_active = {}) {
   static_assert(S::dimension == Dim, "scheme dimension differs from Dim");
-  BruteForceCounts out;
-  const std::size_t n = p.size();
-  if (!(settings.neighbours > self_neighbours<Dim, typename S::Kernel>()))
-    throw RunError("brute force density loop: the target neighbour number " +
-                   std::to_string(settings.neighbours) + " does not exceed the self term " +
-                   std::to_string(self_neighbours<Dim, typename S::Kernel>()) + " of kernel " +
-                   std::string(S::Kernel::name) + " in " + std::to_string(Dim) +
-                   "D; no smoothing length can reach it");
-  // The iteration may not step to H >= L (the image sum would miss images):
-  // bound it just below the smallest periodic length. A particle that still
-  // wants a larger H cannot reach its neighbour number in this box: RunError.
-  SmoothingLengthSettings s = settings;
-  double L_min = std::numeric_limits<double>::infinity();
-  if (box.periodic)
-    for (int d = 0; d < Dim; ++d) L_min = std::min(L_min, box.size[d]);
-  const bool box_limits_h = L_min <= s.h_max;
-  if (box_limits_h) s.h_max = std::nextafter(L_min, 0.0);
-  std::vector<SmoothingLengthIteration> state(n);
-  std::vector<char> pending(n, 0);
-  std::size_t n_pending = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (is_active(i)) {
-      pending[i] = 1;
-      ++n_pending;
-      double& H = p.at(Field::smoothing_length, i);
-      if (H > s.h_max) H = s.h_max;
-    }
-  while (n_pending > 0) {
-    reference_detail::check_reach<Dim>(p, box, DensityLoop::name);
-    out.density += reference_detail::gather_all_images<Dim>(
-        scheme, DensityLoop{}, p, box, [&](std::size_t i) { return pending[i] != 0; });
-    ++out.density_passes;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!pending[i]) continue;
-      const HStatus status = update_smoothing_length(state[i], p, i, s);
-      if (status == HStatus::failed)
-        throw RunError(smoothing_length_failure_report(state[i], p, i, s, Dim));
-      if (status == HStatus::converged) {
-        if (state[i].at_limit && box_limits_h && p.at(Field::smoothing_length, i) == s.h_max)
-          throw RunError("brute force density loop: particle id " + std::to_string(p.id()[i]) +
-                         " needs a smoothing length H >= box size " + std::to_string(L_min) +
-                         " to reach " + std::to_string(s.neighbours) + " neighbours (has " +
-                         std::to_string(p.at(Field::weighted_neighbours, i)) +
-                         "); the periodic reference needs H < L (use more particles or fewer "
-                         "neighbours)");
-        scheme.finish(DensityLoop{}, p, i);
-        pending[i] = 0;
-        --n_pending;
-        if (state[i].at_limit) ++out.particles_at_h_limit;
-      }
-    }
-  }
-  return out;
+  return reference_detail::iterate_density<Dim>(
+      scheme, p, box, settings, is_active, [&](const auto& pending) {
+        return reference_detail::gather_all_images<Dim>(scheme, DensityLoop{}, p, box, pending);
+      });
 }
 
 // Density loop at the given H, without iterating H (finish called for every active particle).

@@ -1,19 +1,36 @@
-// Shared set-ups for the scheme tests: scheme construction with dissipation on
-// or off, states (pressure, entropy, velocities) and conservation sums.
+// Shared set-ups for the scheme tests: the box they run on (SmallBox with the
+// cell-grid evaluator), scheme construction with dissipation on or off, states
+// (entropy, velocities, masses, alpha) and the internal energy.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <random>
+#include <utility>
 
 #include "eos/equation_of_state.hpp"
+#include "harness/small_box.hpp"
 #include "hydro/classic/classic_scheme.hpp"
 #include "hydro/osph/osph_scheme.hpp"
+#include "hydro/scheme_concept.hpp"
 #include "hydro/sphs/sphs_scheme.hpp"
+#include "particles/box.hpp"
 #include "particles/particle_data.hpp"
-#include "scheme_box.hpp"
+#include "reference/cell_grid.hpp"
 
 namespace sphs::test {
+
+// The boxes here hold up to 128^2 particles with 442 neighbours: too many pairs
+// for the O(N^2) brute force, so the loops run over a cell grid (same pairs and
+// images, reference/cell_grid.hpp).
+template <HydroScheme S>
+using GridBox = SmallBox<S, CellGridEvaluator>;
+
+// A box of side 1 in the scheme's dimension, periodic or closed.
+template <HydroScheme S>
+GridBox<S> unit_box(S scheme, bool periodic = true) {
+  return GridBox<S>(std::move(scheme), Box{S::dimension, {1.0, 1.0, 1.0}, periodic});
+}
 
 inline EquationOfState gas() {
   return EquationOfState::ideal_gas(5.0 / 3.0);
@@ -68,11 +85,6 @@ inline void set_alpha(ParticleData& p, double alpha) {
 // Specific internal energy from the stored rho and P (ideal gas): u = P / ((gamma-1) rho).
 inline double internal_energy(const ParticleData& p, std::size_t i, double gamma) {
   return p.at(Field::pressure, i) / ((gamma - 1.0) * p.at(Field::density, i));
-}
-// du/dt from dA/dt at fixed rho: rho^(gamma-1)/(gamma-1) dA/dt.
-inline double internal_energy_rate(const ParticleData& p, std::size_t i, double gamma) {
-  return std::pow(p.at(Field::density, i), gamma - 1.0) / (gamma - 1.0) *
-         p.at(Field::entropy_rate, i);
 }
 
 }  // namespace sphs::test

@@ -30,14 +30,13 @@ struct Conservation {
 
 template <int Dim, class On, class Off>
 Conservation check(const On& on, const Off& off, int n, double mass_spread) {
-  test::SchemeBox box{Dim, 1.0, true};
-  ParticleData p = box.lattice(on.fields(), n, 1.0, 0.3, 11);
-  test::randomise_state(p, Dim, 1.0, 0.3, 1.0, mass_spread, 12);
-  const double NH = On::Kernel::template recommended_neighbours<Dim>();
-  test::set_uniform_support(p, Dim, NH, box.number_density(p.size()));
-  test::set_alpha(p, 1.0);
-  test::CellDriver<Dim> driver(box, p);
-  driver.step(on, NH);
+  static_assert(On::dimension == Dim && Off::dimension == Dim);
+  auto box = test::unit_box(on);
+  box.perturbed_lattice(n, 0.3, 11);
+  const ParticleData& p = box.particles();
+  test::randomise_state(box.particles(), Dim, 1.0, 0.3, 1.0, mass_spread, 12);
+  test::set_alpha(box.particles(), 1.0);
+  box.step();
   const std::size_t N = p.size();
   const double gamma = on.eos().gamma;
   std::vector<double> a_on(3 * N), Adot_on(N), mdot(N, 0.0);
@@ -60,20 +59,23 @@ Conservation check(const On& on, const Off& off, int n, double mass_spread) {
     Mabs += std::fabs(mdot[i]);
     max_mdot = std::max(max_mdot, std::fabs(mdot[i]) / m);
   }
-  // Dissipation off, same state.
-  driver.step(off, NH);  // re-derives alpha etc. from the off parameters
+  // Dissipation off, same state (H starts from the converged one).
+  auto box_off = test::unit_box(off);
+  box_off.from_particles(p);
+  box_off.step();  // re-derives alpha etc. from the off parameters
+  const ParticleData& q = box_off.particles();
   double E = 0, Eabs = 0;
   for (std::size_t i = 0; i < N; ++i) {
-    const double m = p.at(Field::mass, i);
+    const double m = q.at(Field::mass, i);
     double v2 = 0, vda = 0;
     for (int d = 0; d < Dim; ++d) {
-      const double v = p.at(Field::velocity, i, d);
+      const double v = q.at(Field::velocity, i, d);
       v2 += v * v;
-      vda += v * (a_on[3 * i + d] - p.at(Field::acceleration, i, d));
+      vda += v * (a_on[3 * i + d] - q.at(Field::acceleration, i, d));
     }
-    const double du = std::pow(p.at(Field::density, i), gamma - 1.0) / (gamma - 1.0) *
-                      (Adot_on[i] - p.at(Field::entropy_rate, i));
-    const double u = test::internal_energy(p, i, gamma);
+    const double du = std::pow(q.at(Field::density, i), gamma - 1.0) / (gamma - 1.0) *
+                      (Adot_on[i] - q.at(Field::entropy_rate, i));
+    const double u = test::internal_energy(q, i, gamma);
     const double terms[3] = {m * vda, m * du, mdot[i] * (0.5 * v2 + u)};
     for (double t : terms) {
       E += t;

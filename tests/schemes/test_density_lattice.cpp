@@ -35,19 +35,15 @@ double tolerance(std::string_view kernel, int dim) {
   return 0.0;
 }
 
-template <int Dim, class Scheme>
+template <class Scheme>
 double lattice_density_error(const Scheme& scheme, int n) {
-  test::SchemeBox box{Dim, 1.0, true};
-  const double rho0 = 1.0;
-  ParticleData p = box.lattice(scheme.fields(), n, rho0, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) p.at(Field::entropy, i) = 1.0;
-  test::set_uniform_support(p, Dim, Scheme::Kernel::template recommended_neighbours<Dim>(),
-                            box.number_density(p.size()));
-  test::CellDriver<Dim> driver(box, p);
-  driver.density(scheme, 0.0);
+  auto box = test::unit_box(scheme);
+  const double rho0 = 1.0;  // the lattice's masses: box volume / N
+  box.lattice(n).set_entropy([](const Vec3&) { return 1.0; });
+  box.density_at_fixed_h();  // H holds the recommended N_H at the lattice number density
   double err = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    err = std::max(err, std::fabs(p.at(Field::density, i) / rho0 - 1.0));
+  for (std::size_t i = 0; i < box.size(); ++i)
+    err = std::max(err, std::fabs(box.value(Field::density, i) / rho0 - 1.0));
   return err;
 }
 
@@ -55,9 +51,9 @@ template <int Dim>
 void check_all(int n) {
   for_each_kernel([&](auto tag) {
     using K = typename decltype(tag)::type;
-    const double e1 = lattice_density_error<Dim>(test::classic<Dim, K>(true), n);
-    const double e2 = lattice_density_error<Dim>(test::osph<Dim, K>(true), n);
-    const double e3 = lattice_density_error<Dim>(test::sphs_scheme<Dim, K>(true), n);
+    const double e1 = lattice_density_error(test::classic<Dim, K>(true), n);
+    const double e2 = lattice_density_error(test::osph<Dim, K>(true), n);
+    const double e3 = lattice_density_error(test::sphs_scheme<Dim, K>(true), n);
     std::printf("lattice density %dD %-12s N_H=%6.1f  classic %.3e  osph %.3e  sphs %.3e\n", Dim,
                 std::string(K::name).c_str(), K::template recommended_neighbours<Dim>(), e1, e2,
                 e3);
@@ -85,27 +81,22 @@ TEST(LatticeDensity, ThreeD) {
 // pressure P_i = P0 (sum_j V_j W_ij)^gamma, the standard density a pressure blip.
 template <class K>
 std::pair<double, double> contact_pressure_error(int n) {
-  test::SchemeBox box{2, 1.0, true};
   OsphParameters weighted, standard;
   standard.weighted_density = false;
   const OsphScheme<2, K> sw(weighted, test::gas()), ss(standard, test::gas());
   double err[2] = {0, 0};
   int k = 0;
   for (const auto* s : {&sw, &ss}) {
-    ParticleData p = box.lattice(s->fields(), n, 1.0, 0.0);
+    auto box = test::unit_box(*s);
     const double P0 = 1.0, gamma = 5.0 / 3.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double x = p.at(Field::position, i, 0);
-      const bool dense = x > 0.25 && x < 0.75;  // two contacts in the periodic box
-      p.at(Field::mass, i) *= dense ? 8.0 : 1.0;
-      p.at(Field::entropy, i) = P0 * std::pow(dense ? 8.0 : 1.0, -gamma);
-    }
-    const double NH = K::template recommended_neighbours<2>();
-    test::set_uniform_support(p, 2, NH, box.number_density(p.size()));
-    test::CellDriver<2> driver(box, p);
-    driver.density(*s, 0.0);
-    for (std::size_t i = 0; i < p.size(); ++i)
-      err[k] = std::max(err[k], std::fabs(p.at(Field::pressure, i) / P0 - 1.0));
+    // Two contacts in the periodic box.
+    const auto dense = [](const Vec3& x) { return x[0] > 0.25 && x[0] < 0.75; };
+    box.lattice(n)
+        .set_density([&](const Vec3& x) { return dense(x) ? 8.0 : 1.0; })
+        .set_entropy([&](const Vec3& x) { return P0 * std::pow(dense(x) ? 8.0 : 1.0, -gamma); });
+    box.density_at_fixed_h();  // the recommended N_H at the lattice number density
+    for (std::size_t i = 0; i < box.size(); ++i)
+      err[k] = std::max(err[k], std::fabs(box.value(Field::pressure, i) / P0 - 1.0));
     ++k;
   }
   return {err[0], err[1]};

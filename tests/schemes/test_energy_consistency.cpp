@@ -26,15 +26,13 @@ double energy_rate(bool energy_consistent, int n) {
   params.mass_dissipation = false;
   params.energy_consistent = energy_consistent;
   const SphsScheme<Dim, K> scheme(params, test::gas());
-  test::SchemeBox box{Dim, 1.0, true};
-  ParticleData p = box.lattice(scheme.fields(), n, 1.0, 0.3, 21);
+  auto box = test::unit_box(scheme);
+  box.perturbed_lattice(n, 0.3, 21);
+  const ParticleData& p = box.particles();
   // Strong entropy contrasts make the pressure vary within a kernel (where the
   // OSPH force and constant A disagree); unequal masses are allowed.
-  test::randomise_state(p, Dim, 1.0, 0.8, 1.0, 0.3, 22);
-  const double NH = K::template recommended_neighbours<Dim>();
-  test::set_uniform_support(p, Dim, NH, box.number_density(p.size()));
-  test::CellDriver<Dim> driver(box, p);
-  driver.step(scheme, NH);
+  test::randomise_state(box.particles(), Dim, 1.0, 0.8, 1.0, 0.3, 22);
+  box.step();
 
   const double gamma = scheme.eos().gamma;
   const std::size_t N = p.size();
@@ -45,8 +43,8 @@ double energy_rate(bool energy_consistent, int n) {
     for (std::size_t j = 0; j < N; ++j) {
       double dx[3] = {0, 0, 0}, r2 = 0.0, w = 0.0;
       for (int d = 0; d < Dim; ++d) {
-        dx[d] = p.at(Field::position, i, d) - p.at(Field::position, j, d);
-        dx[d] -= box.L * std::round(dx[d] / box.L);  // nearest image (H < L/2)
+        // The nearest image is the only one in reach (H < L/2).
+        dx[d] = box.box().nearest(p.at(Field::position, i, d) - p.at(Field::position, j, d), d);
         r2 += dx[d] * dx[d];
       }
       if (r2 >= Hi * Hi) continue;
@@ -105,25 +103,23 @@ template <int Dim, class K>
 double mass_density_energy_rate(int n) {
   SphsParameters params;  // mass dissipation on (donor cell), energy_consistent
   const SphsScheme<Dim, K> scheme(params, test::gas());
-  test::SchemeBox box{Dim, 1.0, true};
-  ParticleData p = box.lattice(scheme.fields(), n, 1.0, 0.3, 31);
+  auto box = test::unit_box(scheme);
+  box.perturbed_lattice(n, 0.3, 31);
+  ParticleData& p = box.particles();
   test::randomise_state(p, Dim, 1.0, 0.5, 1.0, 0.5, 32);
-  const double NH = K::template recommended_neighbours<Dim>();
-  test::set_uniform_support(p, Dim, NH, box.number_density(p.size()));
   test::set_alpha(p, 1.0);
   const std::size_t N = p.size();
-  // The driver may re-sort the particles (H iteration): the preset dm/dt is a
-  // function of the particle's mass, and the first rates travel in a field the
-  // step does not touch (mass_full, written by kicks only).
+  // The preset dm/dt: a fixed pseudo-random function of the (randomised) mass.
+  // The first rates travel in a field the step does not touch (mass_full,
+  // written by kicks only).
   const auto mdot_of = [](double m) { return 0.1 * std::sin(1.0 + 7300.0 * m); };
-  test::CellDriver<Dim> driver(box, p);
-  driver.step(scheme, NH);  // converge H first
+  box.step();  // converge H first
   for (std::size_t i = 0; i < N; ++i)
     p.at(Field::kicked_mass_rate, i) = mdot_of(p.at(Field::mass, i));
-  driver.step(scheme, NH);
+  box.step();
   for (std::size_t i = 0; i < N; ++i) p.at(Field::mass_full, i) = p.at(Field::entropy_rate, i);
   for (std::size_t i = 0; i < N; ++i) p.at(Field::kicked_mass_rate, i) = 0.0;
-  driver.step(scheme, NH);
+  box.step();
   const double gamma = scheme.eos().gamma;
   double E = 0.0, Eabs = 0.0;
   for (std::size_t i = 0; i < N; ++i) {
@@ -132,8 +128,8 @@ double mass_density_energy_rate(int n) {
     for (std::size_t j = 0; j < N; ++j) {
       double r2 = 0.0;
       for (int d = 0; d < Dim; ++d) {
-        double dx = p.at(Field::position, i, d) - p.at(Field::position, j, d);
-        dx -= box.L * std::round(dx / box.L);
+        const double dx =
+            box.box().nearest(p.at(Field::position, i, d) - p.at(Field::position, j, d), d);
         r2 += dx * dx;
       }
       if (r2 < Hi * Hi)

@@ -21,14 +21,13 @@ struct Change {
 
 template <int Dim, class Scheme>
 Change boost_change(const Scheme& s, int n, double mass_spread) {
-  test::SchemeBox box{Dim, 1.0, true};
-  ParticleData p = box.lattice(s.fields(), n, 1.0, 0.3, 21);
+  static_assert(Scheme::dimension == Dim);
+  auto box = test::unit_box(s);
+  box.perturbed_lattice(n, 0.3, 21);
+  ParticleData& p = box.particles();
   test::randomise_state(p, Dim, 1.0, 0.3, 0.5, mass_spread, 22);
-  const double NH = Scheme::Kernel::template recommended_neighbours<Dim>();
-  test::set_uniform_support(p, Dim, NH, box.number_density(p.size()));
-  test::CellDriver<Dim> driver(box, p);
   test::set_alpha(p, 1.0);
-  driver.step(s, NH);
+  box.step();
   const std::size_t N = p.size();
   std::vector<double> a(3 * N), Adot(N);
   double cmax = 0, amax = 0, Amax = 0;
@@ -41,7 +40,7 @@ Change boost_change(const Scheme& s, int n, double mass_spread) {
   for (std::size_t i = 0; i < N; ++i)
     for (int d = 0; d < Dim; ++d) p.at(Field::velocity, i, d) += U[d];
   test::set_alpha(p, 1.0);
-  driver.step(s, NH);
+  box.step();
   double da = 0, dA = 0;
   for (std::size_t i = 0; i < N; ++i) {
     for (int d = 0; d < Dim; ++d) {

@@ -61,22 +61,18 @@ Field2 random_field(int dim, bool quadratic, unsigned seed) {
 template <int Dim, class K>
 ParticleData gradient_pass(const Field2& field, std::size_t N, double neighbours,
                            const SphsParameters& params = {}) {
-  test::SchemeBox box{Dim, 1.0, false};
-  const SphsScheme<Dim, K> scheme{params, test::gas()};
-  ParticleData p = box.random(scheme.fields(), N, 1.0, 5);
-  for (std::size_t i = 0; i < N; ++i) {
-    double x[3] = {0, 0, 0}, v[3] = {0, 0, 0};
-    for (int d = 0; d < Dim; ++d) x[d] = p.at(Field::position, i, d);
-    field.velocity(x, v, Dim);
-    for (int d = 0; d < Dim; ++d) p.at(Field::velocity, i, d) = v[d];
-    p.at(Field::entropy, i) = 1.0;
-  }
-  test::set_uniform_support(p, Dim, neighbours, box.number_density(N));
-  test::CellDriver<Dim> driver(box, p);
-  driver.density(scheme, neighbours);
-  driver.gather(scheme, GradientLoop{});
-  driver.finish(scheme, GradientLoop{});
-  return p;
+  auto box = test::unit_box(SphsScheme<Dim, K>{params, test::gas()}, /*periodic=*/false);
+  box.random(N, 5)
+      .set_neighbours(neighbours)
+      .set_velocity([&](const Vec3& x) {
+        Vec3 v{0.0, 0.0, 0.0};
+        field.velocity(x.data(), v.data(), Dim);
+        return v;
+      })
+      .set_entropy([](const Vec3&) { return 1.0; });
+  box.density();
+  box.gradient();
+  return box.particles();
 }
 
 template <int Dim, class K>
@@ -205,24 +201,23 @@ TEST(AlphaSwitch, FloorFollowsBalsaraFactor) {
 }
 
 // Converging flow v_x = -V tanh((x - 1/2)/ell), at t = 0 (before any crossing):
-// the switch fires where the compression rate changes over a kernel length.
+// the switch fires where the compression rate changes over a kernel length, and
+// not far from the front (|x - 1/2| > 8 ell), which must hold particles more
+// than H from the walls: 8 ell + H < 1/2 (3D: H ~ 0.11, so ell = 0.04).
 template <int Dim, class K>
 void converging(double ell) {
-  test::SchemeBox box{Dim, 1.0, false};
-  const auto scheme = test::sphs_scheme<Dim, K>(true);
+  auto box = test::unit_box(test::sphs_scheme<Dim, K>(true), /*periodic=*/false);
   const int n = Dim == 1 ? 400 : (Dim == 2 ? 60 : 20);
-  ParticleData p = box.lattice(scheme.fields(), n, 1.0, 0.05, 3);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.at(Field::velocity, i, 0) = -std::tanh((p.at(Field::position, i, 0) - 0.5) / ell);
-    p.at(Field::entropy, i) = 0.6;  // c ~ 1
-  }
-  const double NH = K::template recommended_neighbours<Dim>();
-  test::set_uniform_support(p, Dim, NH, box.number_density(p.size()));
-  test::CellDriver<Dim> driver(box, p);
-  driver.density(scheme, NH);
-  driver.gather(scheme, GradientLoop{});
-  driver.finish(scheme, GradientLoop{});
+  box.perturbed_lattice(n, 0.05, 3)
+      .set_velocity([&](const Vec3& x) {
+        return Vec3{-std::tanh((x[0] - 0.5) / ell), 0.0, 0.0};
+      })
+      .set_entropy([](const Vec3&) { return 0.6; });  // c ~ 1
+  box.density();
+  box.gradient();
+  const ParticleData& p = box.particles();
   double ahead_min = 1e30, far_max = 0;
+  int ahead = 0, far = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double s = std::fabs(p.at(Field::position, i, 0) - 0.5) / ell;
     bool interior = true;  // away from the closed walls
@@ -233,12 +228,21 @@ void converging(double ell) {
     }
     if (!interior) continue;
     const double a = p.at(Field::viscosity_alpha_local, i);
-    if (s > 1.0 && s < 2.0) ahead_min = std::min(ahead_min, a);
-    if (s > 8.0) far_max = std::max(far_max, a);
+    if (s > 1.0 && s < 2.0) {
+      ahead_min = std::min(ahead_min, a);
+      ++ahead;
+    }
+    if (s > 8.0) {
+      far_max = std::max(far_max, a);
+      ++far;
+    }
   }
   std::printf(
       "converging flow %dD %s: alpha_loc ahead (1 < |x|/ell < 2) >= %.3f, far (> 8 ell) <= %.2e\n",
       Dim, std::string(K::name).c_str(), ahead_min, far_max);
+  // Both regions must hold interior particles, or the bounds below hold vacuously.
+  EXPECT_GT(ahead, 0);
+  EXPECT_GT(far, 0);
   EXPECT_GT(ahead_min, 0.1);
   EXPECT_LT(far_max, 1e-3);
 }
@@ -246,24 +250,21 @@ void converging(double ell) {
 TEST(AlphaSwitch, PositiveAheadOfConvergingFlow) {
   converging<1, Hoct4Kernel>(0.03);
   converging<2, Hoct4Kernel>(0.05);
-  converging<3, CubicKernel>(0.05);
+  converging<3, CubicKernel>(0.04);
 }
 
 // Classic (physics.md 5.1): rigid rotation gives curl_z = 2 Omega, div ~ 0, f_B ~ 0.
 TEST(ClassicDerivatives, RigidRotationCurlAndBalsara) {
-  test::SchemeBox box{2, 1.0, false};
-  const auto scheme = test::classic<2, CubicKernel>(true);
   ClassicParameters cp;  // Balsara on
-  const ClassicScheme<2, CubicKernel> s(cp, test::gas());
-  ParticleData p = box.lattice(s.fields(), 40, 1.0, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.at(Field::velocity, i, 0) = -(p.at(Field::position, i, 1) - 0.5);
-    p.at(Field::velocity, i, 1) = p.at(Field::position, i, 0) - 0.5;
-    p.at(Field::entropy, i) = 1.0;
-  }
-  test::set_uniform_support(p, 2, 20, box.number_density(p.size()));
-  test::CellDriver<2> driver(box, p);
-  driver.density(s, 0.0);
+  auto box = test::unit_box(ClassicScheme<2, CubicKernel>(cp, test::gas()), /*periodic=*/false);
+  box.lattice(40)
+      .set_velocity([](const Vec3& x) {
+        return Vec3{-(x[1] - 0.5), x[0] - 0.5, 0.0};
+      })
+      .set_entropy([](const Vec3&) { return 1.0; })
+      .set_neighbours(20);
+  box.density_at_fixed_h();  // H for 20 neighbours at the lattice number density
+  const ParticleData& p = box.particles();
   int checked = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x = p.at(Field::position, i, 0), y = p.at(Field::position, i, 1);
@@ -275,7 +276,6 @@ TEST(ClassicDerivatives, RigidRotationCurlAndBalsara) {
     ++checked;
   }
   EXPECT_GT(checked, 100);
-  (void)scheme;
 }
 
 }  // namespace

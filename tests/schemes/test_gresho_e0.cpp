@@ -32,8 +32,9 @@ struct GreshoError {
 // exactly and the error measured is that of the force discretisation alone.
 template <class Scheme>
 GreshoError gresho_error(const Scheme& s, int n, double neighbours) {
-  test::SchemeBox box{2, 1.0, true};
-  ParticleData p = box.lattice(s.fields(), n, 1.0, 0.05, 31);
+  auto box = test::unit_box(s);
+  box.perturbed_lattice(n, 0.05, 31).set_neighbours(neighbours);
+  ParticleData& p = box.particles();
   const double gamma = s.eos().gamma;
   auto radius = [&](std::size_t i, double& x, double& y) {
     x = p.at(Field::position, i, 0) - 0.5;
@@ -48,15 +49,14 @@ GreshoError gresho_error(const Scheme& s, int n, double neighbours) {
     p.at(Field::velocity, i, 0) = R > 0 ? -v * y / R : 0.0;
     p.at(Field::velocity, i, 1) = R > 0 ? v * x / R : 0.0;
   }
-  test::set_uniform_support(p, 2, neighbours, box.number_density(p.size()));
-  test::CellDriver<2> driver(box, p);
-  driver.density(s, neighbours);
+  box.density();
   for (std::size_t i = 0; i < p.size(); ++i) {
     double x, y;
     p.at(Field::entropy, i) = gresho_P(radius(i, x, y)) * std::pow(p.at(Field::density, i), -gamma);
   }
-  driver.density(s, neighbours);
-  driver.gradient_and_force(s);
+  box.density();
+  box.gradient();
+  box.force();
   constexpr int nb = 25;
   double err = 0, norm = 0, ring_a[nb] = {}, ring_exact[nb] = {};
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -119,22 +119,21 @@ TEST(Gresho, SphsHoct4BeatsClassicCubic) {
 // Returned: mean and rms of |E0_i| H_i (dimensionless).
 template <class K>
 std::pair<double, double> e0_error(double neighbours, int n, double perturb) {
-  test::SchemeBox box{3, 1.0, true};
   OsphParameters op;
   op.weighted_density = false;
   op.alpha = 0.0;
   const OsphScheme<3, K> s(op, test::gas());
-  ParticleData p = box.lattice(s.fields(), n, 1.0, perturb, 41);
-  for (std::size_t i = 0; i < p.size(); ++i) p.at(Field::entropy, i) = 1.0;
-  test::set_uniform_support(p, 3, neighbours, box.number_density(p.size()));
-  test::CellDriver<3> driver(box, p);
-  driver.density(s, neighbours);
+  auto box = test::unit_box(s);
+  box.perturbed_lattice(n, perturb, 41)
+      .set_entropy([](const Vec3&) { return 1.0; })
+      .set_neighbours(neighbours);
+  box.density();
+  ParticleData& p = box.particles();
   const double P0 = 1.0, gamma = s.eos().gamma;
   for (std::size_t i = 0; i < p.size(); ++i)
     p.at(Field::entropy, i) = P0 * std::pow(p.at(Field::density, i), -gamma);
-  driver.density(s, neighbours);  // P_i = P0 now
-  driver.gather(s, ForceLoop{});
-  driver.finish(s, ForceLoop{});
+  box.density();  // P_i = P0 now
+  box.force();
   double sum = 0, sum2 = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     double e2 = 0;

@@ -62,52 +62,45 @@ TEST(SchemeContract, ClassicCarriesNoGradientFitFields) {
 }  // namespace
 }  // namespace sphs
 
-// The test driver (cells + images) and physics-core's brute-force reference
-// (all pairs, every image) give the same loops up to summation order.
+// The cell grid these tests run on (reference/cell_grid.hpp) and the
+// brute-force reference (all pairs, every image) give the same loops up to
+// summation order: the reference iterates H, the grid re-runs every loop at
+// that H on a copy of the converged state, in the same particle order.
 #include "reference/brute_force.hpp"
 
 namespace sphs {
 namespace {
 
-template <int Dim, class Scheme>
-double driver_vs_brute_force(const Scheme& s, int n) {
-  test::SchemeBox tbox{Dim, 1.0, true};
-  ParticleData p = tbox.lattice(s.fields(), n, 1.0, 0.3, 51);
-  test::randomise_state(p, Dim, 1.0, 0.3, 1.0, 0.3, 52);
-  const double NH = Scheme::Kernel::template recommended_neighbours<Dim>();
-  test::set_uniform_support(p, Dim, NH, tbox.number_density(p.size()));
-  test::set_alpha(p, 1.0);
-  Box box;
-  box.dimension = Dim;
-  box.periodic = true;
-  SmoothingLengthSettings settings;
-  settings.neighbours = NH;
-  settings.tolerance = 1e-6;
-  ParticleData q = p;  // same initial state, H iterated by the reference
-  brute_force_step<Dim>(s, q, box, settings);
-  ParticleData r = q;  // converged H; the driver re-sorts its copy
-  test::set_alpha(r, 1.0);
-  test::CellDriver<Dim> driver(tbox, r);
-  driver.density(s, 0.0);
-  driver.gradient_and_force(s);
-  std::vector<std::size_t> where(r.size());
-  for (std::size_t k = 0; k < r.size(); ++k) where[r.id()[k]] = k;
+template <class Scheme>
+double grid_vs_brute_force(const Scheme& s, int n) {
+  constexpr int Dim = Scheme::dimension;
+  SmallBox<Scheme> ref(s, Box{Dim, {1.0, 1.0, 1.0}, true});  // BruteForceEvaluator
+  ref.perturbed_lattice(n, 0.3, 51);
+  test::randomise_state(ref.particles(), Dim, 1.0, 0.3, 1.0, 0.3, 52);
+  test::set_alpha(ref.particles(), 1.0);
+  ref.step();
+  auto grid = test::unit_box(s);
+  grid.from_particles(ref.particles());
+  test::set_alpha(grid.particles(), 1.0);
+  grid.density_at_fixed_h();
+  grid.gradient();
+  grid.force();
   double amax = 0, diff = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const std::size_t k = where[q.id()[i]];
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    EXPECT_EQ(grid.particles().id()[i], ref.particles().id()[i]);  // order restored
     for (int d = 0; d < Dim; ++d) {
-      amax = std::max(amax, std::fabs(q.at(Field::acceleration, i, d)));
-      diff = std::max(diff,
-                      std::fabs(q.at(Field::acceleration, i, d) - r.at(Field::acceleration, k, d)));
+      const double a = ref.value(Field::acceleration, i, d);
+      amax = std::max(amax, std::fabs(a));
+      diff = std::max(diff, std::fabs(a - grid.value(Field::acceleration, i, d)));
     }
   }
   return diff / amax;
 }
 
-TEST(SchemeContract, DriverMatchesBruteForceReference) {
-  EXPECT_LT(driver_vs_brute_force<2>(test::classic<2, CubicKernel>(true), 20), 1e-12);
-  EXPECT_LT(driver_vs_brute_force<2>(test::sphs_scheme<2, Hoct4Kernel>(true), 24), 1e-12);
-  EXPECT_LT(driver_vs_brute_force<3>(test::osph<3, WendlandC2Kernel>(true), 10), 1e-12);
+TEST(SchemeContract, CellGridMatchesBruteForceReference) {
+  EXPECT_LT(grid_vs_brute_force(test::classic<2, CubicKernel>(true), 20), 1e-12);
+  EXPECT_LT(grid_vs_brute_force(test::sphs_scheme<2, Hoct4Kernel>(true), 24), 1e-12);
+  EXPECT_LT(grid_vs_brute_force(test::osph<3, WendlandC2Kernel>(true), 10), 1e-12);
 }
 
 }  // namespace

@@ -89,18 +89,16 @@ TEST(TimeIntegration, SphsMassKickConservesMomentumAndEntropyMass) {
 
 TEST(TimeIntegration, SphsGradientFinishRaisesAlphaInstantly) {
   // A converging flow raises alpha to alpha_loc within the same step.
-  const auto s = test::sphs_scheme<1, Hoct4Kernel>(true);
-  test::SchemeBox box{1, 1.0, false};
-  ParticleData p = box.lattice(s.fields(), 200, 1.0, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.at(Field::velocity, i, 0) = -std::tanh((p.at(Field::position, i, 0) - 0.5) / 0.03);
-    p.at(Field::entropy, i) = 0.6;
-  }
-  test::set_uniform_support(p, 1, 10, box.number_density(p.size()));
-  test::CellDriver<1> driver(box, p);
-  driver.density(s, 10);
-  driver.gather(s, GradientLoop{});
-  driver.finish(s, GradientLoop{});
+  auto box = test::unit_box(test::sphs_scheme<1, Hoct4Kernel>(true), /*periodic=*/false);
+  box.lattice(200)
+      .set_velocity([](const Vec3& x) {
+        return Vec3{-std::tanh((x[0] - 0.5) / 0.03), 0.0, 0.0};
+      })
+      .set_entropy([](const Vec3&) { return 0.6; })
+      .set_neighbours(10);
+  box.density();
+  box.gradient();
+  const ParticleData& p = box.particles();
   double max_alpha = 0, min_alpha = 1;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double a = p.at(Field::viscosity_alpha, i);

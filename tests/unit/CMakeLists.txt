@@ -5,6 +5,7 @@ set(SPHS_UNIT_TESTS
   test_eos_timestep.cpp
   test_smoothing_length.cpp
   test_harness_example.cpp
+  test_cell_grid.cpp
 )
 add_executable(sphs_unit_tests ${SPHS_UNIT_TESTS})
 target_include_directories(sphs_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,11 +4,15 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "eos/equation_of_state.hpp"
 #include "harness/small_box.hpp"
 #include "hydro/classic/classic_scheme.hpp"
+#include "hydro/sphs/sphs_scheme.hpp"
 #include "kernels/kernel.hpp"
+#include "reference/brute_force.hpp"
+#include "smoothing_length/smoothing_length.hpp"
 #include "support/density_only_scheme.hpp"
 #include "support/errors.hpp"
 
@@ -83,6 +87,37 @@ TEST(Harness, ParticleSetsAndReadBack) {
   EXPECT_GT(box.value(Field::density, 0), 0.0);
   // A target below the self term (quintic 1D: 3.30) is rejected with a clear error.
   EXPECT_THROW(box.set_neighbours(3.0).density(), RunError);
+}
+
+TEST(Harness, FixedHDensityAndCopiedParticles) {
+  using Scheme = ClassicScheme<2, CubicKernel>;
+  const EquationOfState gas = EquationOfState::ideal_gas(5.0 / 3.0);
+  const Box periodic{2, {1.0, 1.0, 1.0}, true};
+  SmallBox<Scheme> box(Scheme(ClassicParameters{}, gas), periodic);
+  box.perturbed_lattice(16, 0.2, 4).set_pressure([](const Vec3&) { return 1.0; });
+  const ParticleData start = box.particles();
+  // At fixed H: one density evaluation at the number-density guess, H kept.
+  box.density_at_fixed_h();
+  EXPECT_EQ(box.counts().density_passes, 1);
+  const double guess = smoothing_length_guess<2>(CubicKernel::recommended_neighbours<2>(), 256.0);
+  ParticleData ref = start;
+  for (std::size_t i = 0; i < ref.size(); ++i) ref.at(Field::smoothing_length, i) = guess;
+  brute_force_density_fixed_h<2>(box.scheme(), ref, periodic);
+  for (std::size_t i = 0; i < box.size(); ++i) {
+    EXPECT_EQ(box.value(Field::smoothing_length, i), guess);
+    EXPECT_EQ(box.value(Field::density, i), ref.at(Field::density, i));
+  }
+  // A copy of the state iterates H from the same start as the original.
+  SmallBox<Scheme> copy(box.scheme(), periodic);
+  copy.from_particles(box.particles()).density();
+  box.density();
+  EXPECT_GT(box.counts().density_passes, 1);
+  for (std::size_t i = 0; i < box.size(); ++i)
+    EXPECT_EQ(copy.value(Field::smoothing_length, i), box.value(Field::smoothing_length, i));
+  // A scheme that needs fields the particles lack (SPHS's fit moments) is refused.
+  using Sphs = SphsScheme<2, CubicKernel>;
+  SmallBox<Sphs> sphs(Sphs(SphsParameters{}, gas), periodic);
+  EXPECT_THROW(sphs.from_particles(box.particles()), std::invalid_argument);
 }
 
 }  // namespace
