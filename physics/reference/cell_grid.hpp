@@ -29,7 +29,6 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <numeric>
@@ -87,9 +86,11 @@ class CellGrid {
   }
 
   // reset -> gather over every cell and its neighbour cells (no finish) for
-  // the particles with is_active(i), at their current H.
+  // the particles with is_active(i), at their current H. Kept out of line:
+  // inlined into the H iteration it made the scheme tests' largest units
+  // compile ~1.5x longer, for no run-time gain (one call per pass).
   template <class S, class Loop, class IsActive>
-  LoopCounts gather(const S& scheme, Loop loop, IsActive&& is_active) {
+  [[gnu::noinline]] LoopCounts gather(const S& scheme, Loop loop, IsActive&& is_active) {
     const std::size_t n = p_.size();
     for (std::size_t i = 0; i < n; ++i)
       if (is_active(i)) scheme.reset(loop, p_, i);
