@@ -12,8 +12,11 @@
 //   force double a0 = box.value(Field::acceleration, 0, 0);
 //
 // Dimension, scheme and kernel are the scheme's template parameters
-// (Scheme::dimension, Scheme::Kernel). Positions are generated inside the Box;
-// every field the scheme needs is allocated (scheme.fields()).
+// (Scheme::dimension, Scheme::Kernel). Positions are generated inside the Box
+// (particle_sets.hpp); every field the scheme needs is allocated
+// (scheme.fields()). What knows no scheme (particles, settings, read back) is
+// SmallBoxState (small_box_state.hpp), compiled once however many schemes a
+// test uses.
 //
 // Density and pressure fields: set_density(rho(x)) sets the particle masses so
 // that the SPH density of a uniform distribution approximates rho(x)
@@ -32,18 +35,14 @@
 // (tests/engine/test_harness_engine.cpp compares the two).
 #pragma once
 
-#include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
-#include <stdexcept>
-#include <string>
 #include <utility>
 #include <vector>
 
 #include "eos/equation_of_state.hpp"
 #include "harness/particle_sets.hpp"
+#include "harness/small_box_state.hpp"
 #include "hydro/scheme_concept.hpp"
 #include "particles/box.hpp"
 #include "particles/particle_data.hpp"
@@ -71,21 +70,16 @@ struct BruteForceEvaluator {
 };
 
 template <HydroScheme S, class Evaluator = BruteForceEvaluator>
-class SmallBox {
+class SmallBox : public SmallBoxState {
  public:
   static constexpr int Dim = S::dimension;
   using Scheme = S;
   using Kernel = typename S::Kernel;
 
   SmallBox(S scheme, const Box& box, Evaluator evaluator = {})
-      : scheme_(std::move(scheme)), box_(box), evaluator_(std::move(evaluator)) {
-    if (box_.dimension != Dim)
-      throw std::invalid_argument("SmallBox: box dimension " + std::to_string(box_.dimension) +
-                                  " differs from the scheme dimension " + std::to_string(Dim));
-    settings_.neighbours = Kernel::template recommended_neighbours<Dim>();
-    settings_.tolerance = 1e-6;
-    settings_.max_iterations = 50;
-  }
+      : SmallBoxState(box, Dim, Kernel::template recommended_neighbours<Dim>()),
+        scheme_(std::move(scheme)),
+        evaluator_(std::move(evaluator)) {}
 
   // ---- particle sets --------------------------------------------------------
   // n^Dim particles on a simple cubic lattice, cell-centred (spacing L_d / n).
@@ -95,24 +89,22 @@ class SmallBox {
   // [-amplitude, +amplitude] x spacing (wrapped in a periodic box, clamped
   // inside a closed one).
   SmallBox& perturbed_lattice(int n, double amplitude, std::uint64_t seed) {
-    return from_positions(particle_sets::perturbed_lattice(box_, n, amplitude, seed));
+    take_positions(particle_sets::perturbed_lattice(box_, n, amplitude, seed), scheme_.fields());
+    return *this;
   }
 
   // N particles uniformly at random in the box.
   SmallBox& random(std::size_t N, std::uint64_t seed) {
-    return from_positions(particle_sets::random(box_, N, seed));
+    take_positions(particle_sets::random(box_, N, seed), scheme_.fields());
+    return *this;
   }
 
   // Given positions (and optionally masses; default: equal masses, total mass = volume,
   // i.e. rho = 1). Ids are 1..N.
   SmallBox& from_arrays(const std::vector<Vec3>& positions,
                         const std::vector<double>& masses = {}) {
-    from_positions(positions);
-    if (!masses.empty()) {
-      if (masses.size() != positions.size())
-        throw std::invalid_argument("SmallBox::from_arrays: masses and positions differ in size");
-      for (std::size_t i = 0; i < masses.size(); ++i) p_.at(Field::mass, i) = masses[i];
-    }
+    take_positions(positions, scheme_.fields());
+    take_masses(masses);
     return *this;
   }
 
@@ -121,20 +113,7 @@ class SmallBox {
   // H is the start of the next H iteration when every H > 0 (else the guess);
   // its density (where > 0, else 1) is the target density of set_pressure.
   SmallBox& from_particles(const ParticleData& particles) {
-    const FieldSet needed = scheme_.fields();
-    for (std::size_t f = 0; f < field_count; ++f)
-      if (needed.contains(static_cast<Field>(f)) && !particles.has(static_cast<Field>(f)))
-        throw std::invalid_argument("SmallBox::from_particles: the particles lack field " +
-                                    std::string(name_of(static_cast<Field>(f))));
-    p_ = particles;
-    target_density_.resize(p_.size());
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      const double rho = p_.at(Field::density, i);
-      target_density_[i] = rho > 0.0 ? rho : 1.0;
-    }
-    h_given_ = p_.size() > 0;
-    for (std::size_t i = 0; i < p_.size(); ++i)
-      h_given_ = h_given_ && p_.at(Field::smoothing_length, i) > 0.0;
+    take_particles(particles, scheme_.fields());
     return *this;
   }
 
@@ -174,14 +153,7 @@ class SmallBox {
   }
   template <class F>
   SmallBox& set_velocity(F&& v) {
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      const Vec3 vi = v(position(i));
-      for (int d = 0; d < 3; ++d) {
-        const double c = d < Dim ? vi[d] : 0.0;
-        p_.at(Field::velocity, i, d) = c;
-        p_.at(Field::velocity_full, i, d) = c;
-      }
-    }
+    for (std::size_t i = 0; i < p_.size(); ++i) set_velocity_value(i, v(position(i)));
     return *this;
   }
   // Any other field, per particle and component: f(x) -> value.
@@ -195,8 +167,7 @@ class SmallBox {
   // Density with the full H iteration (H starts from the mean number density
   // unless set_smoothing_length / keep_smoothing_lengths was used).
   BruteForceCounts density() {
-    if (!h_given_) guess_smoothing_lengths();
-    h_given_ = true;  // later calls start from the converged H
+    prepare_density();
     last_ = evaluator_.template density<Dim>(scheme_, p_, box_, settings_);
     return last_;
   }
@@ -205,14 +176,8 @@ class SmallBox {
   // fields after a change at fixed H. The H iteration's convergence test with an
   // infinite tolerance accepts the first H, so every evaluator supports it.
   BruteForceCounts density_at_fixed_h() {
-    if (!h_given_) guess_smoothing_lengths();
-    h_given_ = true;
-    SmoothingLengthSettings fixed = settings_;
-    fixed.tolerance = std::numeric_limits<double>::infinity();
-    fixed.h_min = 0.0;
-    fixed.h_max = std::numeric_limits<double>::infinity();
-    fixed.max_iterations = 1;
-    last_ = evaluator_.template density<Dim>(scheme_, p_, box_, fixed);
+    prepare_density();
+    last_ = evaluator_.template density<Dim>(scheme_, p_, box_, fixed_h_settings());
     return last_;
   }
   LoopCounts gradient() {
@@ -249,7 +214,6 @@ class SmallBox {
   }
 
   // ---- settings ------------------------------------------------------------------
-  SmoothingLengthSettings& smoothing_length_settings() { return settings_; }
   SmallBox& set_neighbours(double n) {
     settings_.neighbours = n;
     return *this;
@@ -266,53 +230,13 @@ class SmallBox {
     return *this;
   }
 
-  // ---- reading back -------------------------------------------------------------
-  std::size_t size() const { return p_.size(); }
-  ParticleData& particles() { return p_; }
-  const ParticleData& particles() const { return p_; }
+  // ---- reading back (the rest: SmallBoxState) ------------------------------------
   const S& scheme() const { return scheme_; }
-  const Box& box() const { return box_; }
-  const BruteForceCounts& counts() const { return last_; }
   // The loop evaluator (e.g. EngineEvaluator::last_pass() says what the engine ran).
   const Evaluator& evaluator() const { return evaluator_; }
   Evaluator& evaluator() { return evaluator_; }
-  double value(Field f, std::size_t i, int component = 0) const { return p_.at(f, i, component); }
-  std::vector<double> field(Field f, int component = 0) const {
-    const double* c = p_.column(f, component);
-    return std::vector<double>(c, c + p_.size());
-  }
-  Vec3 position(std::size_t i) const {
-    return {p_.at(Field::position, i, 0), p_.at(Field::position, i, 1),
-            p_.at(Field::position, i, 2)};
-  }
-  // Sum over particles of m_i * field_i (component c), e.g. total momentum change.
-  double mass_weighted_sum(Field f, int component = 0) const {
-    double s = 0.0;
-    for (std::size_t i = 0; i < p_.size(); ++i) s += p_.at(Field::mass, i) * p_.at(f, i, component);
-    return s;
-  }
 
  private:
-  SmallBox& from_positions(const std::vector<Vec3>& x) {
-    p_ = ParticleData(x.size(), scheme_.fields());
-    target_density_.assign(x.size(), 1.0);
-    const double m = box_.volume() / static_cast<double>(x.size());  // rho = 1 by default
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      for (int d = 0; d < Dim; ++d)
-        p_.at(Field::position, i, d) = particle_sets::place(box_, x[i][d], d);
-      p_.at(Field::mass, i) = m;
-      p_.at(Field::density, i) = 1.0;
-      p_.id()[i] = static_cast<std::int64_t>(i + 1);
-    }
-    h_given_ = false;
-    return *this;
-  }
-
-  void set_entropy_value(std::size_t i, double A) {
-    p_.at(Field::entropy, i) = A;
-    p_.at(Field::entropy_full, i) = A;
-  }
-
   // The scheme's EoS when it exposes eos(), else a gamma = 5/3 ideal gas.
   const EquationOfState& eos_of_scheme() const {
     if constexpr (requires { scheme_.eos(); }) {
@@ -323,20 +247,8 @@ class SmallBox {
     }
   }
 
-  void guess_smoothing_lengths() {
-    const double n = static_cast<double>(p_.size()) / box_.volume();
-    const double H = smoothing_length_guess<Dim>(settings_.neighbours, n);
-    for (std::size_t i = 0; i < p_.size(); ++i) p_.at(Field::smoothing_length, i) = H;
-  }
-
   S scheme_;
-  Box box_;
   Evaluator evaluator_;
-  SmoothingLengthSettings settings_;
-  ParticleData p_;
-  std::vector<double> target_density_;
-  bool h_given_ = false;
-  BruteForceCounts last_;
 };
 
 // Scheme, dimension and kernel as three template arguments:
