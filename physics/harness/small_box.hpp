@@ -165,7 +165,7 @@ class SmallBox : public SmallBoxState {
 
   // ---- loops ------------------------------------------------------------------
   // Density with the full H iteration (H starts from the mean number density
-  // unless set_smoothing_length / keep_smoothing_lengths was used).
+  // unless set_smoothing_length or from_particles gave one).
   BruteForceCounts density() {
     prepare_density();
     last_ = evaluator_.template density<Dim>(scheme_, p_, box_, settings_);
