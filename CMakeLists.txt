@@ -12,7 +12,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SPHS_NATIVE "Optimise for the build machine (-march=native)" ON)
-option(SPHS_ENABLE_MPI "Build with Open MPI domain decomposition (milestone 2)" OFF)
+option(SPHS_ENABLE_MPI "Build with Open MPI domain decomposition (not implemented yet)" OFF)
 option(SPHS_BUILD_TESTS "Build the tests" ON)
 option(SPHS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 set(SPHS_SANITIZE "" CACHE STRING "Sanitizers: address,undefined | thread | empty")
@@ -30,7 +30,7 @@ endif()
 # Warnings and optimisation flags shared by every target of ours.
 add_library(sphs_options INTERFACE)
 target_compile_options(sphs_options INTERFACE -Wall -Wextra -Wpedantic)
-# Value-preserving optimisation (issue 6): sqrt without the errno branch, whose
+# Value-preserving optimisation: sqrt without the errno branch, whose
 # possible libm call also stops loads being hoisted out of the pair loops, and
 # if-conversion of floating-point code (sphs never traps on FP exceptions).
 # Neither changes any result; -ffast-math-style reassociation is NOT used.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Build the tests with sanitizers and run them (issue 7, "Tooling").
+# Build the tests with sanitizers and run them.
 #
 #   bash scripts/sanitize.sh asan   # AddressSanitizer + UndefinedBehaviorSanitizer: every test
 #                                   # of the default run (unit, schemes, tasks, engine, params,

@@ -1,4 +1,4 @@
-# tasks/: task graph, oneTBB scheduler and profiling (owner: tasks). Knows nothing of SPH.
+# tasks/: task graph, oneTBB scheduler and profiling. Knows nothing of SPH.
 add_library(sphs_tasks STATIC
   task_graph.cpp
   task_profile.cpp

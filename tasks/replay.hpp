@@ -1,6 +1,6 @@
 // Replay of a measured run: predicts the time of the same task graph on P threads by list
 // scheduling (Graham 1969) with the measured task durations, greedy by critical-path priority,
-// so that scaling beyond this 2-core machine can be judged (issue 4, item 6).
+// so that scaling beyond this 2-core machine can be judged.
 //
 // The model ignores scheduler overhead, memory bandwidth and cache effects: each task keeps its
 // measured duration on any P. Tasks with zero cost (skipped, or not run in the profiled step)

@@ -1,5 +1,5 @@
 // Runs a finalized TaskGraph on N threads: every task starts as soon as all its predecessors
-// have finished, with no barrier between task types (issue 4, item 3).
+// have finished, with no barrier between task types.
 //
 // Why tbb::task_group (with our own atomic dependency counters) and not tbb::flow::graph:
 //  * Skipping. Each step only a fraction of the tasks is active. With our counters a skipped
@@ -16,11 +16,12 @@
 //  flow::graph would give us tracing tools and a simpler cancellation story; task_group gives
 //  exceptions (the first one is re-thrown by wait() and cancels the group) just as well.
 //
-// Ready-task order (cheap approximation of SWIFT's per-queue max-heap, swift-notes 1.5): when
-// a task finishes, the successors it makes ready are ranked by priority; the best one runs next
-// on the same thread without a spawn ("scheduler bypass": warm cache, no allocation), the others
-// are spawned in increasing priority so that this thread's LIFO deque pops the best leftover
-// first (thieves take the oldest, i.e. lower-priority, ones: a known imperfection, cheap).
+// Ready-task order (cheap approximation of SWIFT's per-queue max-heap on weight, the queues of
+// QuickSched, Gonnet, Chalk & Schaller 2016, arXiv:1601.05384): when a task finishes, the
+// successors it makes ready are ranked by priority; the best one runs next on the same thread
+// without a spawn ("scheduler bypass": warm cache, no allocation), the others are spawned in
+// increasing priority so that this thread's LIFO deque pops the best leftover first (thieves
+// take the oldest, i.e. lower-priority, ones: a known imperfection, cheap).
 // Roots are spawned highest priority first through a binary splitter (all threads get work
 // within log2(roots) spawns) down to ranges of ~roots/(32 threads) run back to back.
 //

@@ -130,8 +130,9 @@ void TaskGraph::finalize() {
 
 void TaskGraph::update_priorities() {
   if (!finalized_) throw TaskGraphError("update_priorities: graph is not finalized");
-  // Reverse topological order: weight = own cost + max over successors (swift-notes 1.5 uses the
-  // sum; the max is the true critical-path length and does not overflow on wide graphs).
+  // Reverse topological order: weight = own cost + max over successors (SWIFT's
+  // scheduler_reweight, Schaller et al. 2024, uses the sum; the max is the true critical-path
+  // length and does not overflow on wide graphs).
   critical_path_ = 0.0;
   for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
     Task& t = tasks_[static_cast<std::size_t>(*it)];

@@ -5,13 +5,14 @@
 // force, or none), one or two opaque cell ids, a cost estimate, a skip flag, an opaque payload
 // and a list of successors. An edge a -> b means "b may start only after a has finished".
 //
-// Life cycle (SWIFT's engine_maketasks / scheduler_ranktasks / scheduler_reweight, swift-notes
-// 1.3 and 1.5): build once per rebuild with add_task / add_dependency, then finalize(), which
-// stores the edges compactly, checks that the graph is acyclic (a topological sort that names the
-// tasks of a cycle if it fails) and computes the critical-path weight of every task (own cost +
-// the largest weight among its successors) that the scheduler uses as priority. Each step the
-// graph is "activated": the engine sets the skip flags of the tasks whose cells hold no active
-// particles. Counters need no explicit reset (see scheduler.hpp).
+// Life cycle (SWIFT's engine_maketasks / scheduler_ranktasks / scheduler_reweight; Schaller et
+// al. 2016, PASC'16; Gonnet et al. 2016, arXiv:1601.05384): build once per rebuild with
+// add_task / add_dependency, then finalize(), which stores the edges compactly, checks that the
+// graph is acyclic (a topological sort that names the tasks of a cycle if it fails) and computes
+// the critical-path weight of every task (own cost + the largest weight among its successors)
+// that the scheduler uses as priority. Each step the graph is "activated": the engine sets the
+// skip flags of the tasks whose cells hold no active particles. Counters need no explicit reset
+// (see scheduler.hpp).
 //
 // Skipped tasks are pass-through: they complete at once without running the body, but order is
 // still transitive through them (a -> s -> b with s skipped still runs a before b). This makes

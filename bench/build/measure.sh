@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Build times of a source tree on this machine (run it on an otherwise idle machine; the
-# figures of two trees are comparable only when measured in one session):
+# figures of two trees are comparable only when measured back to back):
 #   clean     configure + build everything (tests, benchmarks), -j${SPHS_JOBS:-2}
 #   scheme    after touching one scheme header (default physics/hydro/sphs/sphs_scheme.hpp):
 #             everything, then the sphs executable alone

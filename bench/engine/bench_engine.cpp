@@ -1,4 +1,4 @@
-// Engine benchmark (issue 4): a periodic uniform box (default 64^3) at rest,
+// Engine benchmark: a periodic uniform box (default 64^3) at rest,
 // for classic/cubic/48 and SPHS/HOCT4/442 neighbours. Reports per step: wall
 // time, particle updates and interactions per second per core, bytes per
 // particle, the 2-thread speed-up, time outside task bodies (scheduler overhead

@@ -1,4 +1,4 @@
-// Neighbour-loop micro-benchmark (issue 6): the density, [gradient] and force
+// Neighbour-loop micro-benchmark: the density, [gradient] and force
 // loops of a periodic uniform lattice through the engine's space (blocks,
 // interaction lists) and gather_ranges, without the task graph. Reports the
 // thread CPU time per loop and per interaction (CPU time, not wall time: the
@@ -36,7 +36,7 @@ double thread_seconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-// The original single-pass traversal (before issue 6), kept as the A/B baseline.
+// The original single-pass traversal (before the speed work), kept as the A/B baseline.
 template <int Dim, class Scheme, class Loop>
 LoopCounts gather_ranges_naive(const Scheme& scheme, Loop loop, ParticleData& particles,
                                std::size_t i_begin, std::size_t i_end, const SourceRange* sources,

@@ -1,4 +1,4 @@
-// Loop throughput benchmark (issue 6, "throughput report"): a periodic uniform
+// Loop throughput benchmark (the throughput table of docs/trade.md): a periodic uniform
 // lattice (default 64^3) at rest, one configuration at a time. Times each
 // neighbour loop (density, gradient, force) separately from the task profile
 // of one step on one thread, and the whole step on 1 and 2 threads, and prints

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regenerates the speed/accuracy report (issue 6): builds what it needs, runs the
+# Regenerates the speed/accuracy report: builds what it needs, runs the
 # grid (resumable: bench/trade/results/trade.csv rows are kept), the glass pairing
 # runs, the loop throughput benchmark and the vectoriser report, then writes the
 # plots and docs/trade.md. Extra arguments go to trade.py (e.g. --quick,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Speed against accuracy (issue 6): runs a grid of sphs runs of Sod 1D, Gresho
+"""Speed against accuracy: runs a grid of sphs runs of Sod 1D, Gresho
 2D and Sedov 3D over scheme, kernel, neighbour number and resolution, measures
 for each its wall time on 2 threads, its peak memory and its error against the
 analytic solution, and writes
@@ -417,11 +417,11 @@ FLOPS = {
     # force: 141 in general, 135 as executed on the lattice at rest (w = 0: no Pi_ij).
     ("sphs", "hoct4"): {"density": 52, "gradient": 226, "force": 135},
 }
-PEAK_SP_PER_CORE = 208e9  # single-precision FLOP/s per core (issue 6); we run double
+PEAK_SP_PER_CORE = 208e9  # single-precision FLOP/s per core; we run double
 SWIFT_US_PER_UPDATE = 3.65  # SWIFT 2026.04 Minimal SPH, cubic, 48 ngb, 64^3, one core
 SWIFT_S_PER_STEP_2T = 0.51  # the same on 2 threads
 GOALS_US = {("classic", "cubic"): 1.8, ("sphs", "hoct4"): 5.0}
-THROUGHPUT_CONFIGS = ["classic:cubic:48", "sphs:hoct4:442"]  # the two with goals (issue 6)
+THROUGHPUT_CONFIGS = ["classic:cubic:48", "sphs:hoct4:442"]  # the two with speed goals
 
 
 def stage_throughput(tools, side, steps):

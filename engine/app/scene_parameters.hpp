@@ -1,4 +1,4 @@
-// Bridge between the scene registry (engine/scene, owner io) and the parameter
+// Bridge between the scene registry (engine/scene) and the parameter
 // schema (engine/params): the keys each built-in scene declares become the
 // schema rows its `Scene:` section is validated against. Call once before
 // Parameters::load; repeated calls do nothing.

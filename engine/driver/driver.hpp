@@ -2,7 +2,8 @@
 // scheduler and the modules, and runs steps: find the next step end, decide which
 // cells are active, let every module activate its tasks, run the graph, and on a
 // pass the interaction lists no longer hold, undo it, rebuild and run it again
-// (docs/architecture.md "A step"). Everything a step computes is in the modules.
+// (docs/architecture.md "The driver and its modules"). Everything a step
+// computes is in the modules.
 #pragma once
 
 #include <array>

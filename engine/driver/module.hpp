@@ -1,7 +1,7 @@
 // A module of the engine: one piece of physics (or bookkeeping) with its fields,
 // its task types, the edges that hook its tasks to the driver's fixed points and
-// its task bodies (docs/architecture.md "Modules"). The driver runs steps; the
-// modules say what a step does. Today: time_integration (drift, kicks, time
+// its task bodies (docs/architecture.md "The driver and its modules"). The
+// driver runs steps; the modules say what a step does. Today: time_integration (drift, kicks, time
 // steps, limiter: always present), hydro (the SPH loops, per scheme) and
 // dark_matter (collisionless particles); gravity, cooling and communication
 // arrive the same way.

@@ -1,4 +1,4 @@
-# engine/io: HDF5 initial conditions and snapshots (owner: io).
+# engine/io: HDF5 initial conditions and snapshots.
 # Only the particle-storage headers of physics/ are used, so the include roots
 # are named directly instead of linking the whole physics library.
 add_library(sphs_io STATIC

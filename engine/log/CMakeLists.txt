@@ -1,4 +1,4 @@
-# engine/log: spdlog set-up, banner, step lines, progress bar, statistics.txt (owner: foundation).
+# engine/log: spdlog set-up, banner, step lines, progress bar, statistics.txt.
 add_library(sphs_log STATIC logging.cpp step_log.cpp statistics.cpp version.cpp)
 target_link_libraries(sphs_log PUBLIC sphs_engine_core sphs_units spdlog::spdlog)
 # version() and git_revision() come from the top-level project (CMakeLists.txt).

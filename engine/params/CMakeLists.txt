@@ -1,4 +1,4 @@
-# engine/params: typed parameter schema and YAML parsing (owner: foundation).
+# engine/params: typed parameter schema and YAML parsing.
 add_library(sphs_params STATIC
   schema.cpp
   schema_registry.cpp

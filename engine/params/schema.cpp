@@ -1,5 +1,5 @@
 // The built-in parameter table (contracts.md "Parameters"). One row per key,
-// sorted by section; other owners append rows (keep the section order).
+// sorted by section; other parts of the code append rows (keep the section order).
 // Names and defaults follow SWIFT's parameter files where a counterpart exists.
 #include "params/schema.hpp"
 

@@ -403,7 +403,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
   log.header();
   // After a restart the outputs due at the checkpoint's time were written before it.
   bool outputs_done = restarting;
-  // Cost of the run (issue 6): summed over the steps only, so that start-up,
+  // Cost of the run: summed over the steps only, so that start-up,
   // snapshots and statistics do not blur what one update of the hydro costs.
   std::size_t updates = 0;
   double step_wall = 0.0;

@@ -1,5 +1,5 @@
 // EngineEvaluator: the small-box harness (physics/harness/small_box.hpp)
-// evaluating the SPH loops through the real code path (issue 3 item 6): space,
+// evaluating the SPH loops through the real code path: space,
 // cells, interaction lists, the task graph and the oneTBB scheduler of the
 // driver with HydroModule<Scheme> (modules/hydro/), instead of the O(N^2) brute force.
 //

@@ -1,4 +1,4 @@
-# engine/scene: registry of built-in initial-condition generators (owner: io).
+# engine/scene: registry of built-in initial-condition generators.
 # The generators themselves live in examples/<name>/scene.cpp, listed in scene_list.cmake.
 set(SPHS_SCENES)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scene_list.cmake)

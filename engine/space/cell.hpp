@@ -1,4 +1,4 @@
-// One node of the space's cell tree (docs/architecture.md "Space").
+// One node of the space's cell tree (docs/architecture.md "The space and canonical order").
 //
 // Every cell owns one contiguous particle range of each species in that
 // species' sorted ParticleData. Three levels matter:

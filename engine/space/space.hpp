@@ -1,7 +1,8 @@
 // The space: periodic or closed box, top-level grid, tree of cells shared by every
 // species, the particles of each species sorted so that every cell owns one
 // contiguous range of each, and the hydro interaction lists of the task cells
-// (docs/architecture.md "Space"; the cell structure of SWIFT, Schaller et al. 2016).
+// (docs/architecture.md "The space and canonical order"; the cell structure of
+// SWIFT, Schaller et al. 2016).
 //
 // Canonical order. The tree depends only on the positions and the settings; inside
 // a block (a leaf) every species is sorted by particle id, cells are named by

@@ -1,7 +1,7 @@
 // The linear initial-value problem of the McNally, Lyra & Passy (2012, ApJS
 // 201, 18) Kelvin-Helmholtz set-up: the amplitude M(t) that a converged code
-// reproduces while the perturbation is small, the reference of issue 5's
-// "seeded mode's amplitude in the linear phase within 25%".
+// reproduces while the perturbation is small, the reference of the validation
+// suite's "seeded mode's amplitude in the linear phase within 25%".
 //
 // Why not the eigenmode: the seed v_y = A sin(kx), uniform in y, is not the
 // unstable eigenfunction (which decays like e^{-k |y - 1/4|} away from the

@@ -11,7 +11,7 @@ examples/common/kelvin_helmholtz_linear.hpp), computed here independently
 (Fourier pseudo-spectral, sphs_analysis.kh_linear_amplitude), and with the
 eigenmode growth exp(sigma t) (Rayleigh's equation, for information).
 Prints the worst |M/M_lin - 1| over the window (the --check metric of
-issue 5), the fitted slope of ln M there, sigma and the final mixing."""
+the validation suite), the fitted slope of ln M there, sigma and the final mixing."""
 import os
 import sys
 
@@ -26,7 +26,8 @@ parser.add_argument("--fit", type=float, nargs=2, default=(0.3, 1.0), metavar=("
                     help="linear-phase window: M/M_lin compared, ln M fitted")
 parser.add_argument("--max-linear-amplitude-error", "--max-growth-error", type=float, default=0.25,
                     dest="max_linear_amplitude_error",
-                    help="--check threshold on max |M/M_lin - 1| in the window (issue 5: 25%%)")
+                    help="--check threshold on max |M/M_lin - 1| in the window "
+                    "(validation suite: 25%%)")
 args = parser.parse_args()
 plt = sa.setup_matplotlib()
 

@@ -15,7 +15,8 @@ import sphs_analysis as sa  # noqa: E402
 name = globals().get("PROBLEM") or os.path.basename(os.path.dirname(os.path.abspath(__file__)))
 parser = sa.standard_arguments(__doc__, f"{name}.png")
 parser.add_argument("--max-density-error", type=float, default=0.15,
-                    help="--check threshold on the post-shock density error (issue 5: 15%%)")
+                    help="--check threshold on the post-shock density error "
+                    "(validation suite: 15%%)")
 args = parser.parse_args()
 plt = sa.setup_matplotlib()
 

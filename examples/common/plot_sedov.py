@@ -16,9 +16,9 @@ import sphs_analysis as sa  # noqa: E402
 name = globals().get("PROBLEM") or os.path.basename(os.path.dirname(os.path.abspath(__file__)))
 parser = sa.standard_arguments(__doc__, f"{name}.png")
 parser.add_argument("--max-radius-error", type=float, default=0.03,
-                    help="--check threshold on |R_measured/R - 1| (issue 5: 3%%)")
+                    help="--check threshold on |R_measured/R - 1| (validation suite: 3%%)")
 parser.add_argument("--max-energy-error", type=float, default=0.01,
-                    help="--check threshold on the relative energy error (issue 5: 1%%)")
+                    help="--check threshold on the relative energy error (validation suite: 1%%)")
 args = parser.parse_args()
 plt = sa.setup_matplotlib()
 

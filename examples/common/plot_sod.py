@@ -15,7 +15,7 @@ import sphs_analysis as sa  # noqa: E402
 name = globals().get("PROBLEM") or os.path.basename(os.path.dirname(os.path.abspath(__file__)))
 parser = sa.standard_arguments(__doc__, f"{name}.png")
 parser.add_argument("--max-l1-density", type=float, default=0.01,
-                    help="--check threshold on the per-particle L1 of rho (issue 5: 0.01)")
+                    help="--check threshold on the per-particle L1 of rho (validation suite: 0.01)")
 args = parser.parse_args()
 plt = sa.setup_matplotlib()
 

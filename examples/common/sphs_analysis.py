@@ -1,4 +1,4 @@
-"""Shared helpers of the examples' plot.py scripts (owner: validation).
+"""Shared functions of the examples' plot.py scripts.
 
 Snapshot reading (GADGET/SWIFT HDF5 layout of conventions.md) and independent
 numpy/scipy implementations of the analytic solutions of physics.md sections 8

@@ -15,7 +15,7 @@ import sphs_analysis as sa  # noqa: E402
 
 parser = sa.standard_arguments(__doc__, "contact_2d.png")
 parser.add_argument("--max-mean-pressure-error", type=float, default=0.05,
-                    help="--check threshold on the volume-weighted mean |P/P0 - 1| (issue 7)")
+                    help="--check threshold on the volume-weighted mean |P/P0 - 1|")
 parser.add_argument("--max-p99-pressure-error", type=float, default=0.1,
                     help="--check threshold on the 99th percentile of |P/P0 - 1|")
 args = parser.parse_args()

@@ -5,7 +5,8 @@
 // times denser than the gas around it, the same pressure everywhere, at rest.
 // The exact solution is static; what an SPH run does instead (pressure blips
 // at the interface, surface tension rounding the square, particles thrown
-// across the contact) is numerical error. Issue 7 runs it at 1:1000.
+// across the contact) is numerical error. The stability runs use 1:1000
+// (docs/stability.md).
 //
 // Particles: the outer gas is the cell-centred square lattice of
 // particles_per_side per unit length minus the square; the square holds a

@@ -22,7 +22,7 @@ TimeIntegration:
   time_end: 2.0
   dt_max: 1e-2
   # Every pair on the shorter of its particles' steps (decision 11.18): momentum and
-  # mass to round-off with individual steps (issue 5; measured 4.8e-16 and 0, against
+  # mass to round-off with individual steps (validation suite; measured 4.8e-16 and 0, against
   # 3.4e-7 and 6e-8 without), for ~10-30% more interactions.
   conservative_pairs: true
 Snapshots:

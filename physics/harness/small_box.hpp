@@ -1,5 +1,5 @@
-// Small-box harness for physics unit tests (issue 3 item 6; documented with a
-// worked example in tests/README.md).
+// Small-box harness for physics unit tests (documented with a worked example in
+// tests/README.md).
 //
 //   using Scheme = SphsScheme<2, Hoct4Kernel>;
 //   SmallBox<Scheme> box(Scheme(SphsParameters{}, EquationOfState::ideal_gas(5.0 / 3.0)),

@@ -9,7 +9,7 @@
 // added to the stored sums once at the end (scheme.add), so the result depends
 // only on the order of calls, which the engine fixes.
 //
-// Speed (issue 6). Most candidate pairs are out of reach (several candidates
+// Speed. Most candidate pairs are out of reach (several candidates
 // per interaction remain after the engine's block pruning), and on a
 // disordered particle distribution a branch per candidate is mispredicted
 // often. So gather_ranges packs the source positions of one call into

@@ -54,7 +54,7 @@ struct NeighbourList {
   std::size_t j(std::size_t t) const { return index[near[t]]; }
 };
 
-// What one call of gather_range did, for cost accounting (issue 6).
+// What one call of gather_range did, for cost accounting (the run's `cost:` line).
 struct LoopCounts {
   std::size_t candidates = 0;    // pairs whose distance was computed
   std::size_t interactions = 0;  // pairs within reach, passed to the scheme

@@ -150,7 +150,7 @@ inline HStatus update_smoothing_length(SmoothingLengthIteration& state, Particle
 }
 
 // One-line report for a particle that did not converge: id, position, target
-// and last neighbour numbers, the last H iterations (issue 3 item 2).
+// and last neighbour numbers, the last H iterations.
 // Dim: number of position components printed.
 std::string smoothing_length_failure_report(const SmoothingLengthIteration& state,
                                             const ParticleData& p, std::size_t i,

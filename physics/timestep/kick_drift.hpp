@@ -19,7 +19,7 @@
 //               v += a dt,  A += dA/dt dt           (prediction for inactive neighbours)
 // H and rho of an inactive particle are not predicted (SWIFT and GADGET extrapolate
 // them with dH/dt = H div v / nu): they stay those of its last density loop
-// (docs/physics-decisions.md "Drift of H and rho"). Pressure and sound speed are
+// (docs/physics-decisions.md "Drift prediction"). Pressure and sound speed are
 // NOT recomputed here either: that is the scheme's drift_extra (OSPH/SPHS pressure
 // is not EoS(rho, A) of the standard density).
 // The acceleration a is the sum of the particle's acceleration terms (the fields

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Catalogue of bad inputs run through the real `sphs` command line (issue 2
-item 7, issue 7 "Bad input"). One row of CASES per case; a new case is one line.
+"""Catalogue of bad inputs run through the real `sphs` command line (the
+bad-input catalogue). One row of CASES per case; a new case is one line.
 
 For every row and every command of the row, in a fresh run folder (the working
 directory of sphs; the parameter file, the IC file and any earlier outputs live

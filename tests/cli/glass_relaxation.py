@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Glass relaxation through the real `sphs run examples/glass/params.yml` (issue 6):
+"""Glass relaxation through the real `sphs run examples/glass/params.yml`:
 the example's velocity damping (TimeIntegration:velocity_damping_time) must turn
 the random start into a glass. On a small, short version of the default run
 (32^2 particles instead of 64^2, to t = T instead of the file's time_end) it

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The cost line of the run summary (issue 6): `sphs run` ends with
+"""The cost line of the run summary: `sphs run` ends with
 
   cost: U particle updates, I interactions (C candidates) in W s of steps on T threads:
         X us per update (Y core-us), Z ns per interaction (Q core-ns)

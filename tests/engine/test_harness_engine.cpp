@@ -1,5 +1,5 @@
-// The small-box harness through the engine (issue 3 item 6: "evaluate the
-// loops through the real code path once the engine exists"):
+// The small-box harness through the engine (the loops evaluated through the
+// real code path):
 // SmallBox<Scheme, EngineEvaluator> runs density (H iteration), [gradient] and
 // force through space, cells, task graph and scheduler. The worked example of
 // tests/README.md through the engine, and engine == brute-force evaluator on

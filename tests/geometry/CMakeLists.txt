@@ -1,4 +1,4 @@
-# Geometry extremes (issue 7, "Numerical stability at the extremes"): coordinates near
+# Geometry extremes ("Numerical stability at the extremes"): coordinates near
 # 1e6 and a bulk velocity of 100 sound speeds, smoothing lengths over four decades, fewer
 # particles than neighbours in a periodic box. All through the real engine (factory, task
 # graph, scheduler) against a centred/resting run or the brute force.

@@ -1,4 +1,4 @@
-// Helpers of the geometry-extreme tests (issue 7, "Numerical stability at the
+// Shared code of the geometry-extreme tests ("Numerical stability at the
 // extremes"): runs through the real engine (factory, task graph, scheduler),
 // comparisons by particle id with per-particle scales.
 #pragma once

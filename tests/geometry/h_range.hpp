@@ -1,4 +1,4 @@
-// Smoothing lengths spanning four decades in one run (issue 7): a nested lattice
+// Smoothing lengths spanning four decades in one run: a nested lattice
 // whose spacing shrinks by a factor f from one level to the next, equal masses,
 // uniform pressure, at rest; checked against the O(N^2) brute force and run a few
 // steps. Shared by the quick 2D test and the long 3D one.

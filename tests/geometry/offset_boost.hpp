@@ -1,5 +1,5 @@
-// Coordinates near 1e6 and a bulk velocity of 100 sound speeds (issue 7,
-// "Numerical stability at the extremes"): the same problem run centred and at
+// Coordinates near 1e6 and a bulk velocity of 100 sound speeds ("Numerical
+// stability at the extremes", docs/stability.md): the same problem run centred and at
 // rest, far from the origin of a huge box, and boosted, through the real engine.
 // Shared by the quick tests (default run) and the long ones (label stability).
 //

@@ -1,4 +1,4 @@
-// Fewer particles than one kernel's neighbour number in a periodic box (issue 7):
+// Fewer particles than one kernel's neighbour number in a periodic box:
 // the support radius H then exceeds the box length L, and a particle's sums run
 // over several periodic images of every particle, its own included. The engine
 // counts them all: its interaction lists take every image shift out to

@@ -1,4 +1,4 @@
-# tests/io: HDF5 ICs and snapshots, IC validation, scenes (owner: io).
+# tests/io: HDF5 ICs and snapshots, IC validation, scenes.
 add_executable(test_io
   ic_file_builder.cpp
   test_bad_ic.cpp

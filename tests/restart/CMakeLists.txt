@@ -1,4 +1,4 @@
-# Restarts (issue 7): the restart file container, and runs through the real `sphs`
+# Restarts: the restart file container, and runs through the real `sphs`
 # stopped at a checkpoint and continued, compared bitwise with uninterrupted runs.
 add_executable(test_restart_file test_restart_file.cpp)
 target_link_libraries(test_restart_file PRIVATE sphs_io GTest::gtest_main)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Restarts through the real `sphs run` (issue 7): a run stopped at a checkpoint
+"""Restarts through the real `sphs run`: a run stopped at a checkpoint
 and continued with --restart must end with snapshots and a statistics file that
 are bitwise those of the uninterrupted run.
 

@@ -1,4 +1,4 @@
-# Tests of the hydro schemes (owner: physics-schemes). One executable; each test
+# Tests of the hydro schemes. One executable; each test
 # runs in a few seconds on small boxes.
 add_executable(sphs_scheme_tests
   test_scheme_contract.cpp

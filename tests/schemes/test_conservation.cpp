@@ -91,7 +91,7 @@ void report(const char* what, const Conservation& c) {
               c.energy, c.mass, c.max_mdot);
 }
 
-constexpr double kMomentumTol = 1e-12;  // brief: |sum m a| / sum m |a| < 1e-12
+constexpr double kMomentumTol = 1e-12;  // required: |sum m a| / sum m |a| < 1e-12
 // The energy rate is a difference of two force evaluations whose pressure parts
 // (~|a_P|) cancel: rounding ~1e-16 |a_P| / |a_diss| per particle. Stated tolerance:
 constexpr double kEnergyTol = 1e-11;

@@ -62,7 +62,7 @@ TEST(SchemeContract, ClassicCarriesNoGradientFitFields) {
 }  // namespace
 }  // namespace sphs
 
-// The test driver (cells + images) and physics-core's brute-force reference
+// The test driver (cells + images) and the physics layer's brute-force reference
 // (all pairs, every image) give the same loops up to summation order.
 #include "reference/brute_force.hpp"
 

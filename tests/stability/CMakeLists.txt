@@ -1,4 +1,4 @@
-# tests/stability/: issue 7's "numerical stability at the extremes" runs of the
+# tests/stability/: the "numerical stability at the extremes" runs of the
 # flow physics, ctest label `stability` (not in the default run:
 # `ctest -L stability`). Each runs `sphs run` on an example's params.yml with
 # -P overrides (sphs_add_validation_run of tests/validation/ValidationRuns.cmake
@@ -15,7 +15,7 @@ set(classic SPH:scheme=classic SPH:kernel=cubic)
 # --- Sedov blast into a medium 1e6 times colder than the example's (P0 = 1e-12
 # instead of 1e-6: Mach ~ 1e6 at t = 0.08). dt_max = 0.02 lets the cold gas take
 # long steps (its Courant step is ~1e4), so only the limiter wakes it before the
-# shock arrives. Bounds: shock radius 5% (issue 7), total energy 3%.
+# shock arrives. Bounds: shock radius 5%, total energy 3%.
 set(cold Scene:pressure=1e-12 TimeIntegration:dt_max=0.02)
 set(sedov_bounds --max-radius-error 0.05 --max-energy-error 0.03)
 sphs_add_validation_run(sedov_cold_2d ${ex}/sedov_2d LABEL stability

@@ -1,4 +1,4 @@
-# Tests of the task graph, the oneTBB scheduler, profiling and replay (owner: tasks).
+# Tests of the task graph, the oneTBB scheduler, profiling and replay.
 add_executable(test_tasks
   test_task_graph.cpp
   test_scheduler.cpp

@@ -1,5 +1,4 @@
-# Unit tests of the physics layer (owner: physics-core; the schemes helper may
-# append its own files to the list below).
+# Unit tests of the physics layer (further test files are appended to the list below).
 set(SPHS_UNIT_TESTS
   test_kernels.cpp
   test_eos_timestep.cpp

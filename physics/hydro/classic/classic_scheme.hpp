@@ -17,12 +17,12 @@
 #include <string_view>
 
 #include "eos/equation_of_state.hpp"
+#include "hydro/classic/classic_parameters.hpp"
 #include "hydro/common/density_sums.hpp"
 #include "hydro/common/dissipation.hpp"
 #include "hydro/common/hydro_view.hpp"
 #include "hydro/common/monaghan_viscosity.hpp"
 #include "hydro/loops.hpp"
-#include "hydro/classic/classic_parameters.hpp"
 #include "kernels/constexpr_math.hpp"
 #include "kernels/kernel.hpp"
 #include "particles/particle_data.hpp"
@@ -150,7 +150,7 @@ class ClassicScheme {
 
   // ---- time integration ----------------------------------------------------
   double timestep(const ParticleData& p, std::size_t i) const {
-    // physics.md 7.2 via the physics-core helper (timestep/timestep.hpp).
+    // physics.md 7.2 via the shared time-step criterion (timestep/timestep.hpp).
     return courant_timestep(p.at(Field::smoothing_length, i), p.at(Field::signal_velocity, i),
                             params_.cfl);
   }

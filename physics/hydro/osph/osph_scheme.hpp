@@ -10,8 +10,8 @@
 // * No gradient loop (needs_gradient_loop = false): OSPH itself has no
 //   high-order gradient; its viscosity needs only div v and curl v for the
 //   Balsara factor and the Morris-Monaghan source, which the density loop gives
-//   (physics.md 5.1). architecture.md's "SPHS and OSPH do" is thereby revised:
-//   a gradient loop would cost a full pass for nothing this scheme uses.
+//   (physics.md 5.1); a gradient loop would cost a full pass for nothing this
+//   scheme uses (decision "OSPH loop").
 // * No grad-h (Omega) factors in the force (physics.md 11.3): 4.1 is not derived
 //   from a Lagrangian, so there is no natural Omega term.
 // * A is evolved (physics.md 11.4): entropy is conserved exactly away from the
@@ -140,7 +140,7 @@ class OsphScheme {
 
   // ---- time integration ----------------------------------------------------
   double timestep(const ParticleData& p, std::size_t i) const {
-    // physics.md 7.2 via the physics-core helper (timestep/timestep.hpp).
+    // physics.md 7.2 via the shared time-step criterion (timestep/timestep.hpp).
     return courant_timestep(p.at(Field::smoothing_length, i), p.at(Field::signal_velocity, i),
                             params_.cfl);
   }

@@ -47,8 +47,8 @@ struct SphsParameters {
   // viscosity and the entropy dissipation use (the mass dissipation: alphaD_ij). The
   // floor is a viscosity like any other, and eq. 32 already limits alpha_loc in shear; without the
   // factor every particle of a shear flow keeps alpha_min (Kelvin-Helmholtz: no growth,
-  // Gresho: 1.25x classic's error at 32^2). Read's talk: alpha "smoothly decays back to
-  // zero" away from shocks (seed-talk.md). Decision 11.17; false = the floor of eqs. 23-25.
+  // Gresho: 1.25x classic's error at 32^2). Read's SPHS talk: alpha "smoothly decays back
+  // to zero" away from shocks. Decision 11.17; false = the floor of eqs. 23-25.
   bool alpha_min_balsara = true;
   double noise = 0.05;  // n_s of eq. 21 [S; SPHYNX hard-codes 0.05, V-code SX]
   // ell in tau = H / (ell v_max) (eq. 24 with ell = 1 [S]; SPHYNX's h/(0.2 v_sig) with

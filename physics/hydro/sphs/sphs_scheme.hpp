@@ -174,7 +174,7 @@ class SphsScheme {
   // The same sums as interact(GradientLoop) over all neighbours of one gather
   // call at once (hydro/loops.hpp NeighbourList): weights and basis first, then
   // Fit::accumulate sums every moment across neighbours in SIMD lanes instead
-  // of updating 85 sums pair by pair (issue 6).
+  // of updating 85 sums pair by pair (for speed).
   static constexpr std::size_t batch_minimum = 32;
   void interact_batch(GradientLoop, View& v, std::size_t i, const NeighbourList& nb,
                       GradientSums& s) const {
@@ -406,7 +406,7 @@ class SphsScheme {
 
   // ---- time integration ----------------------------------------------------
   double timestep(const ParticleData& p, std::size_t i) const {
-    // physics.md 7.2 via the physics-core helper (timestep/timestep.hpp).
+    // physics.md 7.2 via the shared time-step criterion (timestep/timestep.hpp).
     double dt = courant_timestep(p.at(Field::smoothing_length, i), p.at(Field::signal_velocity, i),
                                  params_.cfl);
     // Mass change (decision 11.16): dt <= max_mass_change m / |dm/dt|, so no particle
