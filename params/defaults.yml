@@ -145,7 +145,7 @@ SPH:
   alpha_max: 1                         # real >= 0: upper bound of the viscosity switch (classic/osph: 2 unless given)
   alpha_min: 0.2                       # real >= 0: lower bound of the viscosity switch (classic/osph: 0.1 unless given)
   alpha_min_balsara: true              # bool: SPHS: scale the floor alpha_min of the viscosity and entropy dissipation by the Balsara factor (decision 11.17)
-  alpha_noise: 0.05                    # real >= 0: n_s, noise term of the SPHS switch (Read & Hayfield 2012 eq. 16)
+  alpha_noise: 0.05                    # real >= 0: n_s, noise term of the SPHS switch (Read & Hayfield 2012 eq. 21)
   alpha_decay: 1                       # real > 0: decay constant C of the switch: tau = H / (C v_max)
   balsara: true                        # bool: Balsara (1995) shear limiter on the viscosity
   viscosity_beta: 3                    # real >= 0: beta of the artificial viscosity (beta = 2 alpha for Monaghan 1997)

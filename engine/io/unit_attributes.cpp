@@ -31,7 +31,7 @@ UnitDimensions unit_dimensions(const std::string& dataset, double gamma) {
     return D{{0, 1, -2, 0, 0}, 0, "Hydrodynamic accelerations of the particles"};
   if (dataset == "ViscosityAlpha")
     return D{{0, 0, 0, 0, 0}, 0, "Artificial viscosity coefficients alpha of the particles"};
-  if (dataset == "TimeBin") return D{{0, 0, 0, 0, 0}, 0, "Time bins (dt = 2^bin time base)"};
+  if (dataset == "TimeBin") return D{{0, 0, 0, 0, 0}, 0, "Time bins (dt = dt_max / 2^bin)"};
   return D{};
 }
 

@@ -113,7 +113,7 @@ std::vector<ParameterSpec> builtin_parameters() {
                "SPHS: scale the floor alpha_min of the viscosity and entropy dissipation by the "
                "Balsara factor (decision 11.17)"),
       real_key("SPH", "alpha_noise", 0.05, "",
-               "n_s, noise term of the SPHS switch (Read & Hayfield 2012 eq. 16)")
+               "n_s, noise term of the SPHS switch (Read & Hayfield 2012 eq. 21)")
           .at_least(0),
       real_key("SPH", "alpha_decay", 1.0, "", "decay constant C of the switch: tau = H / (C v_max)")
           .greater_than(0),

@@ -68,7 +68,7 @@ struct Hoct4Kernel : KernelBase<Hoct4Kernel> {
     return x < kappa ? P : outer;
   }
   // N_nu = 1 / (S_nu int_0^1 f x^(nu-1) dx), closed-form integration of the
-  // pieces in sympy to 18 digits; physics.md 2.3 gives 2.0684349363,
+  // pieces in sympy to 18 digits; the table of physics.md 2.2 gives 2.0684349363,
   // 3.7158334191, 6.5150499306 [V-calc]. Re-checked numerically in the tests.
   template <int Dim>
   static constexpr double normalisation() {
@@ -77,8 +77,8 @@ struct Hoct4Kernel : KernelBase<Hoct4Kernel> {
     if constexpr (Dim == 2) return 3.71583341913391635;
     return 6.51504993056487770;
   }
-  // H/h from the second moment (sympy, 18 digits); physics.md 2.3: 2.224323,
-  // 2.192463, 2.189684.
+  // H/h from the second moment (sympy, 18 digits); the table of physics.md 2.2:
+  // 2.224323, 2.192463, 2.189684.
   template <int Dim>
   static constexpr double support_over_h() {
     static_assert(Dim >= 1 && Dim <= 3);

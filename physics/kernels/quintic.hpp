@@ -40,7 +40,7 @@ struct QuinticKernel : KernelBase<QuinticKernel> {
     return 2187.0 / (40.0 * pi);
   }
   // (H/h)^2 = 9/2, 12906/2771, 135/28 exactly (sympy, second moment);
-  // decimals 2.121321, 2.158131, 2.195775 in physics.md 2.2.
+  // rounded 2.121320, 2.158130, 2.195775 in physics.md 2.2.
   template <int Dim>
   static constexpr double support_over_h() {
     static_assert(Dim >= 1 && Dim <= 3);

@@ -87,7 +87,7 @@ struct WendlandC4Kernel : KernelBase<WendlandC4Kernel> {
     if constexpr (Dim == 2) return 9.0 / pi;
     return 495.0 / (32.0 * pi);
   }
-  // (H/h)^2 = 15/4, 33/7, 39/8 (sympy); 1.936492, 2.171239, 2.207940 (physics.md 2.2).
+  // (H/h)^2 = 15/4, 33/7, 39/8 (sympy); 1.936492, 2.171241, 2.207940 (physics.md 2.2).
   template <int Dim>
   static constexpr double support_over_h() {
     static_assert(Dim >= 1 && Dim <= 3);
@@ -131,7 +131,7 @@ struct WendlandC6Kernel : KernelBase<WendlandC6Kernel> {
     if constexpr (Dim == 2) return 78.0 / (7.0 * pi);
     return 1365.0 / (64.0 * pi);
   }
-  // (H/h)^2 = 39/8, 35/6, 6 (sympy); 2.207940, 2.415230, 2.449490 (physics.md 2.2).
+  // (H/h)^2 = 39/8, 35/6, 6 (sympy); 2.207940, 2.415229, 2.449490 (physics.md 2.2).
   template <int Dim>
   static constexpr double support_over_h() {
     static_assert(Dim >= 1 && Dim <= 3);

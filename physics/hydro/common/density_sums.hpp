@@ -103,8 +103,8 @@ struct DensityPair {
 
 // The standard SPH estimates from the accumulated sums (physics.md 5.1):
 //   div v = -(1/rho) sum_j m_j v_ij . grad_i W,   curl v = +(1/rho) sum_j m_j v_ij x grad_i W.
-// (The curl sign: for v = Omega x x this gives +2 Omega in 3D; physics.md 5.1
-// writes a minus sign with the opposite orientation of the cross product.)
+// (The curl sign: for v = Omega x x this gives +2 Omega in 3D, as physics.md 5.1
+// writes it; texts with a minus sign use the other order of the cross product.)
 // Called once in the density finish; not idempotent (divides in place).
 inline void finish_standard_velocity_derivatives(ParticleData& p, std::size_t i, double rho) {
   const double inv_rho = rho > 0.0 ? 1.0 / rho : 0.0;
