@@ -15,7 +15,16 @@ target_link_libraries(sphs_validation_solution_tests PRIVATE sphs_solutions GTes
 gtest_discover_tests(sphs_validation_solution_tests DISCOVERY_TIMEOUT 60)
 
 # The checker of the validation runs: snapshots against the C++ solutions.
-add_executable(sphs_validate sphs_validate.cpp snapshot_reader.cpp)
+# sphs_validate.cpp is the command line; validate.hpp declares the checks, one file per family.
+add_executable(sphs_validate
+  sphs_validate.cpp
+  validate_support.cpp
+  checks_analytic.cpp
+  checks_mixing.cpp
+  checks_stability.cpp
+  check_conservation.cpp
+  sweeps.cpp
+  snapshot_reader.cpp)
 target_link_libraries(sphs_validate PRIVATE sphs_solutions HDF5::HDF5)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/ValidationRuns.cmake)
@@ -26,11 +35,11 @@ target_link_libraries(sphs_validation_scene_tests PRIVATE sphs_scene sphs_soluti
                       GTest::gtest_main)
 gtest_discover_tests(sphs_validation_scene_tests DISCOVERY_TIMEOUT 60)
 
-# --- the runs of issue 5 (label validation: not in the default test run) ---
+# --- the validation runs (label validation: not in the default test run) ---
 set(check $<TARGET_FILE:sphs_validate>)
 set(ex ${PROJECT_SOURCE_DIR}/examples)
-# Issue 5's "every run: mass conserved exactly, momentum to 1e-10 relative, energy to a
-# stated tolerance", from statistics.txt (sphs_validate conservation: momentum against
+# The suite's rule "every run: mass conserved exactly, momentum to 1e-10 relative, energy to
+# a stated tolerance", from statistics.txt (sphs_validate conservation: momentum against
 # sqrt(2 M max E_kin), mass to round-off). The energy bounds are about 2x the measured
 # drifts (docs/validation.md, "Conservation"); Sedov's energy is the sedov check's.
 set(conservation_bounds --max-momentum-drift 1e-10 --max-mass-drift 1e-14)
@@ -56,7 +65,7 @@ sphs_add_validation_run(sod_3d ${ex}/sod_3d TIMEOUT 1200 CHECKER ${check} sod @W
   ${conserved} --max-drift 1e-3)
 sphs_add_validation_run(sedov_2d ${ex}/sedov_2d CHECKER ${check} sedov @WORK@/output ${conserved})
 sphs_add_validation_run(sedov_3d ${ex}/sedov_3d CHECKER ${check} sedov @WORK@/output ${conserved})
-# Issue 5: SPHS/HOCT4's L1(v_phi) at t = 1 falls with slope <= -0.5 over 32, 64,
+# Required: SPHS/HOCT4's L1(v_phi) at t = 1 falls with slope <= -0.5 over 32, 64,
 # 128 and is below classic/cubic-48 (the BASELINE sweep) at every resolution.
 # Conservation of all six runs: measured momentum <= 2.9e-12 (SPHS at 128^2, two bins),
 # mass 0, energy 5.0e-6 to 7.0e-6.

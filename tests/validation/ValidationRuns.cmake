@@ -2,8 +2,8 @@
 # params.yml in its own working directory and then a checker command that
 # compares the last snapshot with the analytic solution and exits non-zero on
 # failure. Registered with the ctest label `validation` (not in the default
-# run: `ctest -L validation`), or the one given by LABEL (issue 7's long runs
-# use `stability`); the test is named <label>_<name>.
+# run: `ctest -L validation`), or the one given by LABEL (the long stability
+# runs use `stability`); the test is named <label>_<name>.
 #
 #   sphs_add_validation_run(<name> <example_dir>
 #       [OVERRIDES Section:key=value ...]   # passed to sphs run as -P
