@@ -60,15 +60,41 @@ def lattice(side=4, dim=3):
 
 
 def write_ic(path, header, data):
+    dark_matter = data.pop("_PartType1", None)
     with h5py.File(path, "w") as f:
         h = f.create_group("Header")
         for k, v in header.items():
             h.attrs[k] = v
+        if dark_matter is not None:
+            g = f.create_group("PartType1")
+            for k, v in dark_matter.items():
+                g.create_dataset(k, data=v)
         if not data:
             return  # no /PartType0 at all
         g = f.create_group("PartType0")
         for k, v in data.items():
             g.create_dataset(k, data=v)
+
+
+def dark_matter(n=8, edit=None):
+    """Edit: n dark matter particles (/PartType1, ids 1001..1000+n, inside the unit box),
+    then edit(datasets) on them."""
+    def add(h, d):
+        dm = {"Coordinates": np.full((n, 3), 0.3) + 0.05 * np.arange(n)[:, None],
+              "Velocities": np.ones((n, 3)), "Masses": np.full(n, 0.01),
+              "ParticleIDs": np.arange(1001, 1001 + n, dtype=np.int64)}
+        if edit:
+            edit(dm)
+        d["_PartType1"] = dm
+        for key in ("NumPart_ThisFile", "NumPart_Total"):
+            h[key] = [h[key][0], n, 0, 0, 0, 0]
+    return add
+
+
+def dm_set(name, index, value):
+    def edit(dm):
+        dm[name][index] = value
+    return edit
 
 
 # Edits of (header, data) before writing; particle index i has id i + 1.
@@ -295,6 +321,14 @@ CASES = [
     C("ic_2d_file_3d_run", ic(side=8, dim=2, keys="dimension: 3"), BOTH, "ic.hdf5: Header/Dimension = 2 but the run is 3D"),
     C("ic_3d_file_2d_run", ic(keys="dimension: 2"), BOTH, "ic.hdf5: Header/Dimension = 3 but the run is 2D"),
     C("ic_bad_dimension_attribute", ic(hattr("Dimension", 4)), BOTH, "ic.hdf5: attribute Header/Dimension is not one integer 1, 2 or 3"),
+    C("valid_dark_matter_check", ic(dark_matter()), CHECK, None, rc=0, stdout="particles: 64 gas, 8 dark matter"),
+    C("ic_dm_missing_coordinates", ic(dark_matter(edit=lambda dm: dm.pop("Coordinates"))), BOTH, "ic.hdf5: missing dataset /PartType1/Coordinates"),
+    C("ic_dm_missing_masses_no_table", ic(dark_matter(edit=lambda dm: dm.pop("Masses"))), BOTH, "ic.hdf5: missing dataset /PartType1/Masses (and Header/MassTable[1] is not > 0)"),
+    C("ic_dm_nan_velocity", ic(dark_matter(edit=dm_set("Velocities", (2, 0), NAN))), BOTH, "ic.hdf5: dark matter particle id 1003: Velocities[0] = nan (NaN or Inf)"),
+    C("ic_dm_mass_negative", ic(dark_matter(edit=dm_set("Masses", 1, -1.0))), BOTH, "ic.hdf5: dark matter particle id 1002: Masses = -1 (must be > 0)"),
+    C("ic_dm_id_shared_with_gas", ic(dark_matter(edit=dm_set("ParticleIDs", 4, 5))), BOTH, "ic.hdf5: particle id 5: ParticleIDs duplicated"),
+    C("ic_dm_outside_closed_box", ic(dark_matter(edit=dm_set("Coordinates", (0, 1), 2.0)), periodic=False), BOTH, "ic.hdf5: dark matter particle id 1001: Coordinates[1] = 2 outside the non-periodic box [0, 1)"),
+    C("ic_stars_refused", ic(hattr("NumPart_ThisFile", [64, 0, 0, 0, 3, 0]), hattr("NumPart_Total", [64, 0, 0, 0, 3, 0])), BOTH, "ic.hdf5: Header/NumPart_ThisFile[4] = 3 (stars): sphs reads gas (PartType0) and dark matter (PartType1) only"),
     C("ic_error_earlier_outputs_untouched", plus(ic(setv("Coordinates", (3, 1), NAN)), earlier_outputs), BOTH, "ic.hdf5: particle id 4: Coordinates[1] = nan"),
 
     # --- output ---------------------------------------------------------------------------------
