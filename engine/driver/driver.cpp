@@ -205,8 +205,7 @@ void Driver::prepare(PassKind kind, integertime_t now) {
   for (std::size_t t = 0; t < nt; ++t) {
     const Cell& c = core_.task_cell(t);
     pass.active[t] = pass.all_active || c.ti_end_min() == now;
-    pass.gas_active[t] =
-        pass.all_active || c.times[index_of(Species::gas)].ti_end_min == now;
+    pass.gas_active[t] = pass.all_active || c.times[index_of(Species::gas)].ti_end_min == now;
   }
   for (std::size_t t = 0; t < nt; ++t) {
     bool near = pass.gas_active[t] != 0;

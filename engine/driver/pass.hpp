@@ -22,8 +22,8 @@ enum class PassKind { density_only, hydro_only, init, step, final_step };
 
 struct PassState {
   PassKind kind = PassKind::step;
-  integertime_t now = 0;     // the current integer time
-  bool all_active = false;   // every particle counts as active (start-up, snapshots)
+  integertime_t now = 0;             // the current integer time
+  bool all_active = false;           // every particle counts as active (start-up, snapshots)
   ParticleSet* particles = nullptr;  // what the tasks work on: the run's, or a snapshot copy
   bool on_run_particles = true;      // false on a snapshot copy (no validity checks)
 

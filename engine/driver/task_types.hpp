@@ -20,7 +20,8 @@ class TaskTypes {
  public:
   // A new type owned by `owner`; its id. Names are unique.
   int add_type(const std::string& name, Module* owner) {
-    if (find(names_.types, name) >= 0) throw std::logic_error("task type registered twice: " + name);
+    if (find(names_.types, name) >= 0)
+      throw std::logic_error("task type registered twice: " + name);
     names_.types.push_back(name);
     owners_.push_back(owner);
     return static_cast<int>(names_.types.size()) - 1;

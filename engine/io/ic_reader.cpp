@@ -76,8 +76,8 @@ class IcReader {
   }
 
   // Row-major doubles (HDF5 converts float32 and integer files).
-  std::vector<double> read_doubles(hid_t group, const std::string& name, std::size_t n,
-                                   int columns, int type = 0) const {
+  std::vector<double> read_doubles(hid_t group, const std::string& name, std::size_t n, int columns,
+                                   int type = 0) const {
     const H5Handle dset = open_checked(group, name, n, columns, type);
     std::vector<double> out(n * columns);
     if (!out.empty() &&
@@ -146,8 +146,8 @@ void check_types(const IcReader& r, hid_t header) {
   const char* names[6] = {"gas", "dark matter", "PartType2", "PartType3", "stars", "black holes"};
   for (int type = 2; type < 6; ++type)
     if (type_count(r, header, type) > 0)
-      r.fail("Header/NumPart_ThisFile[" + std::to_string(type) + "] = " +
-             std::to_string(type_count(r, header, type)) + " (" + names[type] +
+      r.fail("Header/NumPart_ThisFile[" + std::to_string(type) +
+             "] = " + std::to_string(type_count(r, header, type)) + " (" + names[type] +
              "): sphs reads gas (PartType0) and dark matter (PartType1) only");
 }
 

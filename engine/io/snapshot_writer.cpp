@@ -2,9 +2,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
-#include <span>
 #include <cstdio>
 #include <fstream>
+#include <span>
 #include <string>
 #include <vector>
 

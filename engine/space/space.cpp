@@ -313,8 +313,8 @@ void Space::rebuild(ParticleSet& particles, const Box& box, const SpaceSettings&
     const int self = task_cells_[t];
     auto rank = [&](const Interaction& in) {
       const bool s = in.cj == self && in.shift == std::array<double, 3>{0.0, 0.0, 0.0};
-      return std::make_tuple(s ? 0 : 1, cells_[static_cast<std::size_t>(in.cj)].key,
-                             in.shift[0], in.shift[1], in.shift[2]);
+      return std::make_tuple(s ? 0 : 1, cells_[static_cast<std::size_t>(in.cj)].key, in.shift[0],
+                             in.shift[1], in.shift[2]);
     };
     std::stable_sort(list.begin(), list.end(),
                      [&](const Interaction& a, const Interaction& b) { return rank(a) < rank(b); });
@@ -360,7 +360,8 @@ void Space::split(Sorter& sort, int cell, bool above_task_level, std::uint32_t& 
   const auto counts = sort.counts(range.begin, range.end);
   const std::size_t most = *std::max_element(counts.begin(), counts.end());
   const bool depth_ok = c.depth < settings_.max_depth;
-  if (above_task_level && (most <= static_cast<std::size_t>(settings_.cell_split_size) || !depth_ok)) {
+  if (above_task_level &&
+      (most <= static_cast<std::size_t>(settings_.cell_split_size) || !depth_ok)) {
     cells_[static_cast<std::size_t>(cell)].task_cell = true;
     above_task_level = false;
   }

@@ -25,7 +25,7 @@ integertime_t TimeLine::ti_of(double t) const {
 int TimeLine::bin_for_step(double dt, integertime_t ti) const {
   int bin = 0;
   const double wanted = dt / dt_base_;
-  while (bin < max_bin_ && double(step_of_bin(bin)) > wanted) ++bin;
+  while (bin<max_bin_&& double(step_of_bin(bin))> wanted) ++bin;
   // Longer steps only at their own synchronisation points; never past the end.
   while (bin < max_bin_ && (ti % step_of_bin(bin) != 0 || ti + step_of_bin(bin) > end_)) ++bin;
   return bin;

@@ -36,9 +36,7 @@ class TimeLine {
   // Time between ti0 and ti1 (the step report).
   double duration(integertime_t ti0, integertime_t ti1) const { return (ti1 - ti0) * dt_base_; }
   // x += v * drift_factor over [ti0, ti1].
-  double drift_factor(integertime_t ti0, integertime_t ti1) const {
-    return (ti1 - ti0) * dt_base_;
-  }
+  double drift_factor(integertime_t ti0, integertime_t ti1) const { return (ti1 - ti0) * dt_base_; }
   // v += a * factor for the opening and closing halves of the step [ti0, ti1]
   // (kick1 and kick2 of KDK); also the weights of the conservative pairs, which
   // are halves of signed integer intervals around the current time.

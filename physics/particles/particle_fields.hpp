@@ -33,19 +33,19 @@ namespace sphs {
 
 enum class Field : unsigned {
   // --- identity and time line (int) ----------------------------------------------
-  id,                     // int64, unique over all species
-  time_bin,               // int8, dt = dt_max / 2^bin
-  ti_begin,               // int64, integer time of the start of the current step
-  ti_end,                 // int64, ... and of its end; active when ti_end == now
-  ti_drift,               // int64, integer time the positions (and predictions) refer to
-  wakeup,                 // int8, woken by the Saitoh & Makino limiter in this step
-  new_time_bin,           // int8, the bin the timestep task chose (transient)
-  limited_time_bin,       // int8, ... after the limiter (transient)
-  neighbour_time_bin,     // int8, largest bin among the neighbours (limiter; transient)
-  neighbour_active_bin,   // int8, ... among the active neighbours (limiter; transient)
-  time_step,              // real, the step the criteria allow (timestep task; transient)
-  rebuild_position,       // real 3, position at the last rebuild (the space's criterion)
-  smoothing_length_saved, // real, H before a pass, restored when the pass is aborted
+  id,                      // int64, unique over all species
+  time_bin,                // int8, dt = dt_max / 2^bin
+  ti_begin,                // int64, integer time of the start of the current step
+  ti_end,                  // int64, ... and of its end; active when ti_end == now
+  ti_drift,                // int64, integer time the positions (and predictions) refer to
+  wakeup,                  // int8, woken by the Saitoh & Makino limiter in this step
+  new_time_bin,            // int8, the bin the timestep task chose (transient)
+  limited_time_bin,        // int8, ... after the limiter (transient)
+  neighbour_time_bin,      // int8, largest bin among the neighbours (limiter; transient)
+  neighbour_active_bin,    // int8, ... among the active neighbours (limiter; transient)
+  time_step,               // real, the step the criteria allow (timestep task; transient)
+  rebuild_position,        // real 3, position at the last rebuild (the space's criterion)
+  smoothing_length_saved,  // real, H before a pass, restored when the pass is aborted
 
   // --- core state ------------------------------------------------------------------
   position,          // 3, internal length units
@@ -193,19 +193,31 @@ inline constexpr std::array<FieldInfo, field_count> field_rows_table = field_tab
 constexpr const FieldInfo& field_info(Field f) {
   return field_rows_table[static_cast<std::size_t>(f)];
 }
-constexpr int components_of(Field f) { return field_info(f).components; }
-constexpr std::string_view name_of(Field f) { return field_info(f).name; }
-constexpr FieldKind kind_of(Field f) { return field_info(f).kind; }
-constexpr bool has_tag(Field f, FieldTag tag) { return (field_info(f).tags & tag) != 0; }
+constexpr int components_of(Field f) {
+  return field_info(f).components;
+}
+constexpr std::string_view name_of(Field f) {
+  return field_info(f).name;
+}
+constexpr FieldKind kind_of(Field f) {
+  return field_info(f).kind;
+}
+constexpr bool has_tag(Field f, FieldTag tag) {
+  return (field_info(f).tags & tag) != 0;
+}
 
 // Scratch of one loop or pass (see the tags): snapshots, restarts and determinism
 // checks ignore it.
-constexpr bool is_transient(Field f) { return has_tag(f, transient); }
+constexpr bool is_transient(Field f) {
+  return has_tag(f, transient);
+}
 // Stored particle-major (all components of particle i contiguous, read through
 // ParticleData::block): the SPHS fit adds its 85 sums per particle once per
 // gather call, and one contiguous block is a vectorised add where 85 separate
 // columns were 85 cache misses.
-constexpr bool is_particle_major(Field f) { return has_tag(f, particle_major); }
+constexpr bool is_particle_major(Field f) {
+  return has_tag(f, particle_major);
+}
 
 // A set of fields, e.g. what a scheme needs.
 class FieldSet {

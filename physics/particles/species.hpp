@@ -31,7 +31,9 @@ inline constexpr std::array<SpeciesInfo, species_count> species_rows_table = spe
 constexpr const SpeciesInfo& species_info(Species s) {
   return species_rows_table[static_cast<std::size_t>(s)];
 }
-constexpr std::size_t index_of(Species s) { return static_cast<std::size_t>(s); }
+constexpr std::size_t index_of(Species s) {
+  return static_cast<std::size_t>(s);
+}
 
 // Every species, in table order: for (Species s : all_species()) ...
 constexpr std::array<Species, species_count> all_species() {

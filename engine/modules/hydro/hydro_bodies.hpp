@@ -163,8 +163,8 @@ class HydroModule final : public HydroModuleBase {
       for (int d = 0; d < Dim; ++d)
         a2 += p.at(Field::acceleration, i, d) * p.at(Field::acceleration, i, d);
       lower_time_step(dt[i], double(scheme_.timestep(p, i)));
-      lower_time_step(dt[i], acceleration_timestep(p.at(Field::smoothing_length, i),
-                                                   std::sqrt(a2), criterion));
+      lower_time_step(
+          dt[i], acceleration_timestep(p.at(Field::smoothing_length, i), std::sqrt(a2), criterion));
     }
   }
 
@@ -226,16 +226,14 @@ class HydroModule final : public HydroModuleBase {
         return;
       case gradient:
         if constexpr (Scheme::needs_gradient_loop)
-          counts +=
-              gather_interaction<Dim>(space, scheme_, GradientLoop{}, gas, in, active_gas());
+          counts += gather_interaction<Dim>(space, scheme_, GradientLoop{}, gas, in, active_gas());
         return;
       case force:
         counts += gather_interaction<Dim>(space, scheme_, ForceLoop{}, gas, in, active_gas());
         return;
       case reaction: {
         const PairWeights weights = pair_weights();
-        const ConservativePairs<Scheme> ops(scheme_, gas, weights, core_.time_line,
-                                            core_.pass.now);
+        const ConservativePairs<Scheme> ops(scheme_, gas, weights, core_.time_line, core_.pass.now);
         counts += gather_interaction<Dim>(space, ops, ReactionLoop{}, gas, in,
                                           [](std::size_t) { return true; });
         return;

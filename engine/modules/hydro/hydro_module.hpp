@@ -79,8 +79,8 @@ class HydroModuleBase : public Module, public SpeciesDynamics {
   const FieldSet scheme_fields_;
   const bool gradient_loop_;
   const bool conservative_pairs_;
-  bool reaction_pass_ = false;  // this pass runs the reaction loop (conservative pairs)
-  bool wake_pass_ = false;      // a cell closes a woken step (the wake-up corrections run)
+  bool reaction_pass_ = false;   // this pass runs the reaction loop (conservative pairs)
+  bool wake_pass_ = false;       // a cell closes a woken step (the wake-up corrections run)
   std::vector<char> cell_wake_;  // per task cell: it closes a woken particle's step
 
  private:

@@ -48,9 +48,7 @@ class PairWeights {
   // Wake-ups (conservative_pairs.hpp, "A limiter wake-up"; decision 11.18, own
   // derivation). x closes now a step that the limiter shortened by wake_excess[x]
   // after its opening kick at t0 = ti_begin[x].
-  bool closes_woken_step(std::size_t x) const {
-    return wake_excess_[x] > 0 && ti_end_[x] == now_;
-  }
+  bool closes_woken_step(std::size_t x) const { return wake_excess_[x] > 0 && ti_end_[x] == now_; }
   // ... in a pass that applies the corrections.
   bool wake_pending(std::size_t x) const { return wake_pass_ && closes_woken_step(x); }
   // 2 x (the opening weight that the pair x-z got at t0) - 2 x (what it should have got

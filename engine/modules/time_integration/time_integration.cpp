@@ -8,8 +8,7 @@ namespace sphs {
 
 TimeIntegrationModule::TimeIntegrationModule(EngineCore& core)
     : core_(core), has_gas_(core.particles.size(Species::gas) > 0) {
-  delta_bin_ =
-      static_cast<int>(std::floor(std::log2(core.settings.time.limiter_factor) + 1e-12));
+  delta_bin_ = static_cast<int>(std::floor(std::log2(core.settings.time.limiter_factor) + 1e-12));
 }
 
 void TimeIntegrationModule::add_fields(std::array<FieldSet, species_count>& fields) const {
@@ -180,9 +179,9 @@ void TimeIntegrationModule::timestep_cell(std::size_t t) {
       if (!pass.is_active(p, i)) continue;
       if (!(dt[i] >= tl.dt_min)) {
         const std::string who = s == Species::gas ? "" : std::string(species_info(s).name) + " ";
-        core_.control.fail("time step " + std::to_string(dt[i]) + " of " + who +
-                           "particle id " + std::to_string(p.id()[i]) + " at t = " +
-                           std::to_string(core_.time_line.time_of(pass.now)) +
+        core_.control.fail("time step " + std::to_string(dt[i]) + " of " + who + "particle id " +
+                           std::to_string(p.id()[i]) +
+                           " at t = " + std::to_string(core_.time_line.time_of(pass.now)) +
                            " is below TimeIntegration:dt_min = " + std::to_string(tl.dt_min));
         new_bin[i] = static_cast<time_bin_t>(core_.time_line.max_bin());
         continue;
