@@ -89,6 +89,31 @@ inline ParticleData make_particles(int dim, std::size_t n, Layout layout, const 
   return out;
 }
 
+// An ideal-gas (gamma 5/3) run of `scheme`/`kernel` in `dim` dimensions.
+inline SchemeChoice scheme_choice(int dim, const char* scheme, const char* kernel) {
+  SchemeChoice c;
+  c.dimension = dim;
+  c.scheme = scheme;
+  c.kernel = kernel;
+  c.eos = EquationOfState::ideal_gas(5.0 / 3.0);
+  return c;
+}
+
+// Settings for the small engine runs: small task cells (many of them), t in [0, 1]
+// with dt_max 1e-2.
+inline EngineSettings small_run_settings(int threads, int neighbours) {
+  EngineSettings es;
+  es.threads = threads;
+  es.smoothing.neighbours = neighbours;
+  es.smoothing.tolerance = 1e-6;
+  es.space.cell_split_size = 64;
+  es.space.block_size = 12;
+  es.time.time_end = 1.0;
+  es.time.dt_max = 1e-2;
+  es.time.dt_min = 1e-12;
+  return es;
+}
+
 inline Box unit_box(int dim, bool periodic) {
   Box b;
   b.dimension = dim;

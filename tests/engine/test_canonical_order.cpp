@@ -22,25 +22,10 @@ namespace {
 using test::Layout;
 
 SchemeChoice choice_of(int dim, const char* scheme) {
-  SchemeChoice c;
-  c.dimension = dim;
-  c.scheme = scheme;
-  c.kernel = "cubic";
-  c.eos = EquationOfState::ideal_gas(5.0 / 3.0);
-  return c;
+  return test::scheme_choice(dim, scheme, "cubic");
 }
-
 EngineSettings settings_for(int threads) {
-  EngineSettings es;
-  es.threads = threads;
-  es.smoothing.neighbours = 30;
-  es.smoothing.tolerance = 1e-6;
-  es.space.cell_split_size = 64;
-  es.space.block_size = 12;
-  es.time.time_end = 1.0;
-  es.time.dt_max = 1e-2;
-  es.time.dt_min = 1e-12;
-  return es;
+  return test::small_run_settings(threads, 30);
 }
 
 // Clustered gas with strong random velocities: several time bins, rebuilds.

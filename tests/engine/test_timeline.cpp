@@ -29,25 +29,10 @@ int subtype_named(const TaskNames& names, const char* name) {
 }
 
 SchemeChoice choice_of(int dim, const char* scheme, const char* kernel) {
-  SchemeChoice c;
-  c.dimension = dim;
-  c.scheme = scheme;
-  c.kernel = kernel;
-  c.eos = EquationOfState::ideal_gas(5.0 / 3.0);
-  return c;
+  return test::scheme_choice(dim, scheme, kernel);
 }
-
 EngineSettings settings_for(int threads, int neighbours) {
-  EngineSettings es;
-  es.threads = threads;
-  es.smoothing.neighbours = neighbours;
-  es.smoothing.tolerance = 1e-6;
-  es.space.cell_split_size = 64;
-  es.space.block_size = 12;
-  es.time.time_end = 1.0;
-  es.time.dt_max = 1e-2;
-  es.time.dt_min = 1e-12;
-  return es;
+  return test::small_run_settings(threads, neighbours);
 }
 
 ParticleData run_steps(const SchemeChoice& c, int threads, int steps, const ParticleData& ic,
