@@ -99,3 +99,10 @@ add_test(NAME cli.snapshot_map
                  ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/scripts
                  ${CMAKE_CURRENT_BINARY_DIR}/snapshot_map)
 set_tests_properties(cli.snapshot_map PROPERTIES LABELS cli TIMEOUT 600)
+
+# scripts/sphs_halo.py on a synthetic NFW halo of known M_200, f_gas and T(r), written in
+# the layout of real `sphs ic` output; its one-line refusals.
+add_test(NAME cli.halo_analysis
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/halo_analysis.py $<TARGET_FILE:sphs>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/halo_analysis)
+set_tests_properties(cli.halo_analysis PROPERTIES LABELS "cli;cosmology" TIMEOUT 300)
