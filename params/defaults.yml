@@ -63,7 +63,7 @@ Scene:
   # square_size: 0.5           # real in (0, 1) [internal length]: side of the dense square centred at (0.5, 0.5)
   # spacing_ratio: 1           # real > 0: lattice spacing outside / inside the square (1: equal spacing, sqrt(contrast): equal masses)
   # scheme_equilibrium: false  # bool: true: entropies set at step 0 so that the scheme's own pressure is uniform (contact smeared over a kernel); false: A = P / rho^gamma of each phase (sharp)
-  # --- cosmological_box: periodic box of cold dark matter: Zel'dovich/2LPT lattice of a Gaussian field with the run's background (needs a Cosmology section)
+  # --- cosmological_box: periodic box of cold dark matter (and gas with Omega_b > 0): Zel'dovich/2LPT lattice of a Gaussian field with the run's background (needs a Cosmology section)
   # box_size:                         # real > 0, required [internal length]: comoving side L of the periodic box (no h)
   # seed: 1                           # integer in [0, 1e+18]: seed of the random field (the same seed gives the same particles)
   # transfer_function: eisenstein_hu  # string: bbks (Bardeen et al. 1986) or eisenstein_hu (Eisenstein & Hu 1998, no wiggles)
@@ -73,6 +73,8 @@ Scene:
   # second_order: true                # bool: add the second-order (2LPT) displacement
   # peak_height: 0                    # real >= 0: height nu (in sigma_R) of a peak imposed at the centre; 0: none
   # peak_radius: 0                    # real >= 0 [internal length]: Gaussian smoothing radius R of the peak
+  # initial_temperature: 100          # real >= 0 [K]: temperature of the gas at a_begin (with Cosmology:Omega_b > 0)
+  # hydrogen_mass_fraction: 0.76      # real in [0, 1]: X of the gas: mean molecular weight 4/(1+3X) below 1e4 K, 4/(8-5(1-X)) above
   # --- evrard_3d: Evrard (1988) collapse of a cold gas sphere, rho ~ 1/r
   # particles: 10000       # integer >= 8: about this many particles (equal masses; the lattice inside the sphere)
   # mass: 1                # real > 0 [internal mass]: total mass M of the particles
@@ -183,6 +185,11 @@ Scene:
   # perturbation: 0  # real in [0, 0.5) [lattice spacing]: random displacement per coordinate, uniform in [-p, p] lattice spacings
   # seed: 1          # integer in [0, 1e+18]: seed of the perturbation's random numbers
   # periodic: true   # bool: periodic box
+  # --- zeldovich_3d: Zel'dovich pancake: a plane wave of gas collapsing in an Einstein-de Sitter box, exact before the caustic (needs a Cosmology section)
+  # box_size: 64                  # real > 0 [internal length]: comoving side L of the periodic box: the wavelength of the perturbation
+  # caustic_redshift: 1           # real >= 0: z_c, when the pancake's first caustic forms
+  # initial_temperature: 100      # real >= 0 [K]: temperature T_i of the gas at a_begin
+  # hydrogen_mass_fraction: 0.76  # real in [0, 1]: X of the gas (mean molecular weight 4/(1+3X), neutral)
 
 # SPH: Hydrodynamics scheme, kernel, neighbour number and dissipation switches
 SPH:

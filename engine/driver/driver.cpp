@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -24,14 +25,19 @@ Driver::Driver(ParticleSet particles, const Box& box, const EngineSettings& sett
   const TimeLineSettings& tl = settings.time;
   core_.particles = std::move(particles);
   if (settings.cosmology.comoving()) {
-    // The comoving hydrodynamics (the a-factors of the SPH forces, the Hubble flow in the
-    // switch) is not there yet: a comoving run moves dark matter only.
-    if (core_.particles.size(Species::gas) > 0)
-      throw InputError(
-          "Cosmology: a comoving run with gas is not supported yet (these initial "
-          "conditions hold " +
-          std::to_string(core_.particles.size(Species::gas)) +
-          " gas particles); comoving runs are dark matter only");
+    // Comoving gas: the a-factors of gamma = 5/3 only, where all of them are the time
+    // integral dt/a^2 (docs/cosmology.md "Comoving hydrodynamics"); the conservative
+    // pairs' weights assume one length per kick.
+    if (core_.particles.size(Species::gas) > 0) {
+      if (std::abs(settings.cosmology.model->gamma() - 5.0 / 3.0) > 1e-12)
+        throw InputError("EoS:gamma: a comoving run with gas needs gamma = 5/3 (this one has " +
+                         std::to_string(settings.cosmology.model->gamma()) + ")");
+      if (settings.gravity.enabled && !(settings.gravity.comoving_baryon_softening > 0.0))
+        throw InputError("Gravity:comoving_baryon_softening: a comoving run with gas needs it > 0");
+      if (tl.conservative_pairs)
+        throw InputError(
+            "TimeIntegration:conservative_pairs: not available in a comoving run with gas");
+    }
     core_.time_line = TimeLine(settings.cosmology.model, tl.dt_max, tl.max_bin);
   } else {
     core_.time_line = TimeLine(tl.time_begin, tl.time_end, tl.dt_max, tl.max_bin);

@@ -23,9 +23,12 @@ UnitDimensions unit_dimensions(const std::string& dataset, double gamma) {
   if (dataset == "SmoothingLengths")
     return D{{0, 1, 0, 0, 0}, 1, "Smoothing lengths h = H / gamma_K of the particles (SWIFT's h)"};
   if (dataset == "InternalEnergy")
-    return D{{0, 2, -2, 0, 0}, 0, "Specific internal energies of the particles"};
+    return D{{0, 2, -2, 0, 0},
+             static_cast<float>(-3.0 * (gamma - 1.0)),
+             "Specific internal energies of the particles"};
   if (dataset == "Density") return D{{1, -3, 0, 0, 0}, -3, "Densities of the particles"};
-  if (dataset == "Pressure") return D{{1, -1, -2, 0, 0}, 0, "Pressures of the particles"};
+  if (dataset == "Pressure")
+    return D{{1, -1, -2, 0, 0}, static_cast<float>(-3.0 * gamma), "Pressures of the particles"};
   // A = P / rho^gamma: M^(1-gamma) L^(3 gamma - 1) t^-2 (SWIFT's UNIT_CONV_ENTROPY).
   if (dataset == "Entropy")
     return D{{1 - g, 3 * g - 1, -2, 0, 0}, 0, "Entropic functions A = P / rho^gamma"};
@@ -34,7 +37,7 @@ UnitDimensions unit_dimensions(const std::string& dataset, double gamma) {
   if (dataset == "GravitationalAcceleration")
     return D{{0, 1, -2, 0, 0}, 0, "Gravitational accelerations of the particles"};
   if (dataset == "Potential")
-    return D{{0, 2, -2, 0, 0}, 0, "Gravitational potentials of the particles"};
+    return D{{0, 2, -2, 0, 0}, -1, "Gravitational potentials of the particles"};
   if (dataset == "ViscosityAlpha")
     return D{{0, 0, 0, 0, 0}, 0, "Artificial viscosity coefficients alpha of the particles"};
   if (dataset == "TimeBin")

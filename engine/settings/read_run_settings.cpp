@@ -281,6 +281,9 @@ RunSettings read_run_settings(const Parameters& p, const RunOptions& o) {
   s.engine = read_engine(p, o);
   if (p.has_section("Gravity")) s.engine.gravity = read_gravity(p, s.units);
   if (p.has_section("Cosmology")) {
+    if (s.scheme.eos.kind == EquationOfState::Kind::isothermal)
+      throw InputError(
+          p.message("EoS", "type", "a comoving run needs the ideal gas, not isothermal"));
     s.engine.cosmology = read_cosmology(p, s.units, s.scheme.eos.gamma);
     // The time line is a_begin to a_end (TimeIntegration:time_begin, time_end unused).
     s.engine.time.time_begin = s.engine.cosmology.model->time_begin();

@@ -21,6 +21,7 @@
 
 #include "cosmology/cosmology.hpp"
 #include "particles/particle_data.hpp"
+#include "timestep/kick_drift.hpp"
 
 namespace sphs {
 
@@ -83,10 +84,42 @@ class TimeLine {
     return comoving() ? kick_factor(ti0 + (ti1 - ti0) / 2, ti1)
                       : 0.5 * double(ti1 - ti0) * dt_base_;
   }
-  // A += dA/dt * factor: the entropy's kicks (the same as the velocity's for a
-  // non-comoving time line).
-  double thermal_kick_first_half(integertime_t ti0, integertime_t ti1) const {
-    return kick_first_half(ti0, ti1);
+  // The gas's kicks and predictions: the hydrodynamic rates with the hydro kick
+  // (comoving, gamma = 5/3: integral dt/a^2, the drift's, for v' and A alike), the
+  // other accelerations with the gravity kick (docs/cosmology.md "Comoving
+  // hydrodynamics"). One length each outside a comoving run.
+  KickFactors opening_kick(integertime_t ti0, integertime_t ti1) const {
+    if (!comoving()) return KickFactors::same(kick_first_half(ti0, ti1));
+    const integertime_t mid = ti0 + (ti1 - ti0) / 2;
+    return {integral(cosmology::Integral::hydro_kick, ti0, mid), kick_factor(ti0, mid)};
+  }
+  KickFactors closing_kick(integertime_t ti0, integertime_t ti1) const {
+    if (!comoving()) return KickFactors::same(kick_second_half(ti0, ti1));
+    const integertime_t mid = ti0 + (ti1 - ti0) / 2;
+    return {integral(cosmology::Integral::hydro_kick, mid, ti1), kick_factor(mid, ti1)};
+  }
+  KickFactors prediction(integertime_t ti0, integertime_t ti1) const {
+    if (!comoving()) return KickFactors::same(drift_factor(ti0, ti1));
+    return {integral(cosmology::Integral::hydro_kick, ti0, ti1), kick_factor(ti0, ti1)};
+  }
+  KickFactors opening_kick_excess_factors(integertime_t ti_begin, integertime_t end_old,
+                                          integertime_t end_new) const {
+    if (!comoving()) return KickFactors::same(opening_kick_excess(ti_begin, end_old, end_new));
+    const KickFactors a = opening_kick(ti_begin, end_old), b = opening_kick(ti_begin, end_new);
+    return {a.hydro - b.hydro, a.gravity - b.gravity};
+  }
+  // Comoving gas: a hydrodynamic time step (Courant, acceleration) in the primed
+  // variables is a step of integral dt/a^2; as a time, a^2 times it at ti.
+  double hydro_step_as_time(double step, integertime_t ti) const {
+    if (!comoving()) return step;
+    const double a = scale_factor(ti);
+    return a * a * step;
+  }
+  // a^2 H(a) at ti: the Hubble flow in the primed velocities (0 outside a comoving run).
+  double hubble_flow(integertime_t ti) const {
+    if (!comoving()) return 0.0;
+    const double a = scale_factor(ti);
+    return a * a * cosmology_->hubble(a);
   }
   // What an opening kick over the step [ti_begin, end_old] gave beyond one over
   // [ti_begin, end_new]: the part the limiter's wake-up takes back.

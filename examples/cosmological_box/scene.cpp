@@ -9,11 +9,8 @@
 #include <cmath>
 #include <string>
 
-#include "../common/self_gravity_scene.hpp"
-#include "cosmology/background.hpp"
-#include "cosmology/initial_conditions.hpp"
+#include "../common/cosmology_scene.hpp"
 #include "cosmology/power_spectrum.hpp"
-#include "settings/cosmology_section.hpp"
 
 namespace sphs {
 namespace {
@@ -37,25 +34,34 @@ const SceneKey cosmological_box_keys[] = {
      "height nu (in sigma_R) of a peak imposed at the centre; 0: none"},
     {"peak_radius", SceneKeyType::real, "0", 0, 1e300, false, false, "internal length",
      "Gaussian smoothing radius R of the peak"},
+    {"initial_temperature", SceneKeyType::real, "100", 0, 1e300, false, false, "K",
+     "temperature of the gas at a_begin (with Cosmology:Omega_b > 0)"},
+    {"hydrogen_mass_fraction", SceneKeyType::real, "0.76", 0, 1, false, false, "",
+     "X of the gas: mean molecular weight 4/(1+3X) below 1e4 K, 4/(8-5(1-X)) above"},
 };
 
-double unit(const SceneParameters& p, const char* key) {
-  return p.is_set("InternalUnitSystem", key) ? p.get_double("InternalUnitSystem", key) : 1.0;
+// Particle data of one species from the lattice's particles: peculiar velocities,
+// ids from 1.
+void fill_particles(const cosmology::Particles& lp, double a_begin, const FieldSet& fields,
+                    ParticleData& out) {
+  out = ParticleData(lp.size(), fields);
+  for (std::size_t i = 0; i < lp.size(); ++i) {
+    for (int d = 0; d < 3; ++d) {
+      out.at(Field::position, i, d) = lp.position[i][std::size_t(d)];
+      out.at(Field::velocity, i, d) =
+          cosmology::peculiar_from_internal_velocity(lp.velocity[i][std::size_t(d)], a_begin);
+    }
+    out.at(Field::mass, i) = lp.mass[i];
+    out.id()[i] = lp.id[i] + 1;
+  }
 }
 
 InitialConditions generate_cosmological_box(const SceneParameters& p) {
   using namespace scene_support;
-  require_dimension(p, 3, "cosmological_box");
-  if (!p.is_set("Cosmology", "a_begin"))
-    throw InputError("Scene:name cosmological_box needs a Cosmology section");
-  const cosmology::CosmologyParameters c = cosmology_parameters(p);
-  if (const auto errors = cosmology::parameter_errors(c); !errors.empty())
-    throw InputError(errors.front());
+  const cosmology::CosmologyParameters c = scene_cosmology(p, "cosmological_box");
   const cosmology::Background background(c);
-  const double megaparsec = 1e6 * cgs::parsec;
-  const double length_unit = unit(p, "UnitLength_in_cgs");
-  const double time_unit = length_unit / unit(p, "UnitVelocity_in_cgs");
-  const double H0 = cosmology::hubble_constant(c.h, megaparsec, time_unit);
+  const double length_unit = internal_unit(p, "UnitLength_in_cgs");
+  const double H0 = internal_hubble_constant(p, c.h);
 
   cosmology::PowerSpectrumParameters ps;
   const std::string transfer = p.get_string("Scene", "transfer_function");
@@ -88,22 +94,29 @@ InitialConditions generate_cosmological_box(const SceneParameters& p) {
   const double mass = cosmology::lattice_particle_mass(
       background.Omega_m(), H0, newton_G_internal(p), L, lattice.particles_per_side);
   const cosmology::Particles lp = cosmology::lattice_initial_conditions(
-      lattice, power.in_length_unit(length_unit / megaparsec), start, mass);
+      lattice, power.in_length_unit(length_unit / (1e6 * cgs::parsec)), start, mass);
 
   InitialConditions ic;
   ic.box.dimension = 3;
   ic.box.periodic = true;
   ic.box.size = {L, L, L};
-  ic.gas = ParticleData(0, core_fields());
-  ic.dark_matter = ParticleData(lp.size(), collisionless_fields());
-  for (std::size_t i = 0; i < lp.size(); ++i) {
-    for (int d = 0; d < 3; ++d) {
-      ic.dark_matter.at(Field::position, i, d) = lp.position[i][std::size_t(d)];
-      ic.dark_matter.at(Field::velocity, i, d) =
-          cosmology::peculiar_from_internal_velocity(lp.velocity[i][std::size_t(d)], c.a_begin);
-    }
-    ic.dark_matter.at(Field::mass, i) = lp.mass[i];
-    ic.dark_matter.id()[i] = lp.id[i] + 1;  // ids from 1
+  // With baryons each lattice particle becomes a dark-matter and a gas particle
+  // (SWIFT's generate_gas), the gas at Scene:initial_temperature.
+  const double f_b = c.Omega_b / background.Omega_m();
+  const cosmology::GasAndDarkMatter split =
+      f_b > 0.0 ? cosmology::split_baryons(lp, f_b, L, L / lattice.particles_per_side)
+                : cosmology::GasAndDarkMatter{{}, lp};
+  fill_particles(split.dark_matter, c.a_begin, collisionless_fields(), ic.dark_matter);
+  fill_particles(split.gas, c.a_begin, core_fields(), ic.gas);
+  if (ic.gas.size() > 0) {
+    // SWIFT's comoving internal energy u' = a^{3(gamma-1)} u (docs/cosmology.md
+    // "Comoving hydrodynamics"): what an initial-condition file holds.
+    const double T = p.get_double("Scene", "initial_temperature");
+    const double X = p.get_double("Scene", "hydrogen_mass_fraction");
+    const double mu = T < 1e4 ? 4.0 / (1.0 + 3.0 * X) : 4.0 / (8.0 - 5.0 * (1.0 - X));
+    const double u_comoving = comoving_internal_energy_at(p, T, mu, c.a_begin);
+    for (std::size_t i = 0; i < ic.gas.size(); ++i) ic.gas.at(Field::entropy, i) = u_comoving;
+    ic.entropy_flag = false;  // the column holds u'
   }
   return ic;
 }
@@ -112,6 +125,7 @@ InitialConditions generate_cosmological_box(const SceneParameters& p) {
 }  // namespace sphs
 
 SPHS_REGISTER_SCENE(cosmological_box,
-                    "periodic box of cold dark matter: Zel'dovich/2LPT lattice of a Gaussian field "
-                    "with the run's background (needs a Cosmology section)",
+                    "periodic box of cold dark matter (and gas with Omega_b > 0): Zel'dovich/2LPT "
+                    "lattice of a Gaussian field with the run's background (needs a Cosmology "
+                    "section)",
                     generate_cosmological_box, cosmological_box_keys)

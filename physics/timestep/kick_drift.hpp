@@ -97,6 +97,19 @@ inline double other_acceleration(const ParticleData& p, std::size_t i, int d) {
 // Which half of the KDK step a kick is (see the header comment).
 enum class KickHalf { opening, closing };
 
+// The lengths one kick (or one prediction) applies the rates with: `hydro` for the
+// hydrodynamic rates (Field::acceleration, dA/dt, dm/dt, the scheme's extras),
+// `gravity` for the other acceleration terms. The same outside a comoving run; in one
+// (gamma = 5/3) they are the integrals of dt/a^2 and dt/a (docs/cosmology.md
+// "Comoving hydrodynamics").
+struct KickFactors {
+  double hydro = 0.0;
+  double gravity = 0.0;
+  static KickFactors same(double dt) { return {dt, dt}; }
+  bool uniform() const { return hydro == gravity; }
+  KickFactors operator-() const { return {-hydro, -gravity}; }
+};
+
 // m / (m + dm): the factor of the multimass kick (header comment); 1 if the new mass
 // would not be positive (the scheme's time step keeps it so).
 inline double mass_change_factor(double m, double dm) {
@@ -137,13 +150,24 @@ inline double kick_velocity(double v, double m, double dp, double dm) {
 // plain kick always rounded it, so such runs (classic, SPHS at equal masses) are bit for
 // bit those of v + a dt.
 inline double kicked_velocity(const ParticleData& p, Field m_field, std::size_t i, int d, double v,
-                              double dt) {
+                              KickFactors k) {
+  const double dt = k.hydro;
   if (p.has(Field::mass_full) && p.at(Field::mass_rate, i) != 0.0) {
-    double dp_dt = p.at(Field::momentum_rate, i, d);
-    if (p.acceleration_terms().size() > 1) dp_dt += p.at(m_field, i) * other_acceleration(p, i, d);
-    return kick_velocity(v, p.at(m_field, i), dp_dt * dt, p.at(Field::mass_rate, i) * dt);
+    double dp = p.at(Field::momentum_rate, i, d) * dt;
+    if (p.acceleration_terms().size() > 1) {
+      if (k.uniform())
+        dp = (p.at(Field::momentum_rate, i, d) + p.at(m_field, i) * other_acceleration(p, i, d)) *
+             dt;
+      else
+        dp += p.at(m_field, i) * other_acceleration(p, i, d) * k.gravity;
+    }
+    return kick_velocity(v, p.at(m_field, i), dp, p.at(Field::mass_rate, i) * dt);
   }
-  return kick_velocity(v, 1.0, kick_acceleration(p, i, d) * dt, 0.0);
+  // Fixed masses: the sum of the terms times one length (bit for bit the kick of a
+  // non-comoving run), or each kind of term with its own length.
+  if (k.uniform()) return kick_velocity(v, 1.0, kick_acceleration(p, i, d) * dt, 0.0);
+  const double hydro = p.has(Field::acceleration) ? p.at(Field::acceleration, i, d) : 0.0;
+  return kick_velocity(v, 1.0, hydro * dt + other_acceleration(p, i, d) * k.gravity, 0.0);
 }
 
 // A' from A, dA = dA/dt dt and f = m/m' (conserved m A; floor on it, header comment).
@@ -153,12 +177,13 @@ inline double kick_entropy(double A, double dA, double f) {
 }
 
 template <int Dim>
-inline void kick_core(ParticleData& p, std::size_t i, double dt, KickHalf half) {
+inline void kick_core(ParticleData& p, std::size_t i, KickFactors k, KickHalf half) {
+  const double dt = k.hydro;
   const bool multimass = p.has(Field::mass_full);
   const double f = mass_kick_factor(p, Field::mass_full, i, dt);
   for (int d = 0; d < Dim; ++d) {
     double& v_full = p.at(Field::velocity_full, i, d);
-    v_full = kicked_velocity(p, Field::mass_full, i, d, v_full, dt);
+    v_full = kicked_velocity(p, Field::mass_full, i, d, v_full, k);
     if (half == KickHalf::closing) p.at(Field::velocity, i, d) = v_full;
   }
   double& A_full = p.at(Field::entropy_full, i);
@@ -169,6 +194,10 @@ inline void kick_core(ParticleData& p, std::size_t i, double dt, KickHalf half) 
     m_full += p.at(Field::mass_rate, i) * dt;
     if (half == KickHalf::closing) p.at(Field::mass, i) = m_full;
   }
+}
+template <int Dim>
+inline void kick_core(ParticleData& p, std::size_t i, double dt, KickHalf half) {
+  kick_core<Dim>(p, i, KickFactors::same(dt), half);
 }
 
 // An impulse: the changes (dv[3], dA, dm) that pairs integrated on a neighbour's time
@@ -226,27 +255,34 @@ inline void apply_impulse(ParticleData& p, std::size_t i,
 // A_full -= dA/dt dt_undo m/m', m_full -= mdot dt_undo with m' = m_full - mdot dt_undo;
 // no floor. The predicted v, A, m stay.
 template <int Dim>
-inline void undo_kick_core(ParticleData& p, std::size_t i, double dt_undo) {
+inline void undo_kick_core(ParticleData& p, std::size_t i, KickFactors undo) {
+  const double dt_undo = undo.hydro;
   const double f = mass_kick_factor(p, Field::mass_full, i, -dt_undo);
   for (int d = 0; d < Dim; ++d) {
     double& v_full = p.at(Field::velocity_full, i, d);
-    v_full = kicked_velocity(p, Field::mass_full, i, d, v_full, -dt_undo);
+    v_full = kicked_velocity(p, Field::mass_full, i, d, v_full, -undo);
   }
   p.at(Field::entropy_full, i) -= p.at(Field::entropy_rate, i) * dt_undo * f;
   if (p.has(Field::mass_full)) p.at(Field::mass_full, i) -= p.at(Field::mass_rate, i) * dt_undo;
 }
 
+// x moves by v_full times `position`; the prediction applies the rates with k.
 template <int Dim>
-inline void drift_core(ParticleData& p, std::size_t i, double dt) {
+inline void drift_core(ParticleData& p, std::size_t i, double position, KickFactors k) {
+  const double dt = k.hydro;
   const double f = mass_kick_factor(p, Field::mass, i, dt);
   for (int d = 0; d < Dim; ++d) {
-    p.at(Field::position, i, d) += p.at(Field::velocity_full, i, d) * dt;
+    p.at(Field::position, i, d) += p.at(Field::velocity_full, i, d) * position;
     double& v = p.at(Field::velocity, i, d);
-    v = kicked_velocity(p, Field::mass, i, d, v, dt);  // the kick's rate, predicted mass
+    v = kicked_velocity(p, Field::mass, i, d, v, k);  // the kick's rate, predicted mass
   }
   double& A = p.at(Field::entropy, i);
   A = kick_entropy(A, p.at(Field::entropy_rate, i) * dt, f);  // same floor as the kick
   if (p.has(Field::mass_full)) p.at(Field::mass, i) += p.at(Field::mass_rate, i) * dt;
+}
+template <int Dim>
+inline void drift_core(ParticleData& p, std::size_t i, double dt) {
+  drift_core<Dim>(p, i, dt, KickFactors::same(dt));
 }
 
 // Initialise the KDK state from the predicted values (start of a run, after
@@ -274,14 +310,24 @@ inline void damp_velocity(ParticleData& p, std::size_t i, double dt, double tau)
 
 // The whole step with the scheme's extra fields: scheme.kick_extra / drift_extra.
 template <int Dim, class Scheme>
+inline void kick(const Scheme& scheme, ParticleData& p, std::size_t i, KickFactors k,
+                 KickHalf half) {
+  kick_core<Dim>(p, i, k, half);
+  scheme.kick_extra(p, i, k.hydro);
+}
+template <int Dim, class Scheme>
 inline void kick(const Scheme& scheme, ParticleData& p, std::size_t i, double dt, KickHalf half) {
-  kick_core<Dim>(p, i, dt, half);
-  scheme.kick_extra(p, i, dt);
+  kick<Dim>(scheme, p, i, KickFactors::same(dt), half);
+}
+template <int Dim, class Scheme>
+inline void drift(const Scheme& scheme, ParticleData& p, std::size_t i, double position,
+                  KickFactors k) {
+  drift_core<Dim>(p, i, position, k);
+  scheme.drift_extra(p, i, k.hydro);
 }
 template <int Dim, class Scheme>
 inline void drift(const Scheme& scheme, ParticleData& p, std::size_t i, double dt) {
-  drift_core<Dim>(p, i, dt);
-  scheme.drift_extra(p, i, dt);
+  drift<Dim>(scheme, p, i, dt, KickFactors::same(dt));
 }
 
 }  // namespace sphs

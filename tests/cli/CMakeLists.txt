@@ -106,3 +106,11 @@ add_test(NAME cli.halo_analysis
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/halo_analysis.py $<TARGET_FILE:sphs>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/halo_analysis)
 set_tests_properties(cli.halo_analysis PROPERTIES LABELS "cli;cosmology" TIMEOUT 300)
+
+# Comoving gas: the Sod tube at the rescaled time, a uniform gas cooling as a^-2, the
+# Santa Barbara split, the refusals (tests/cli/comoving_hydro.py).
+add_test(NAME cli.comoving_hydro
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/comoving_hydro.py $<TARGET_FILE:sphs>
+                 $<TARGET_FILE:sphs_validate> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/comoving_hydro)
+set_tests_properties(cli.comoving_hydro PROPERTIES LABELS "cli;cosmology" TIMEOUT 600)

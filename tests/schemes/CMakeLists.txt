@@ -9,6 +9,7 @@ add_executable(sphs_scheme_tests
   test_galilean.cpp
   test_gresho_e0.cpp
   test_time_integration.cpp
+  test_hubble_flow.cpp
 )
 target_include_directories(sphs_scheme_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphs_scheme_tests PRIVATE sphs_physics GTest::gtest GTest::gtest_main)

@@ -44,22 +44,23 @@ void check_sod(const Options& o) {
       q = xi < 0.5 ? -xi : L - xi;
       sign = -1.0;
     }
-    const so::GasState w = exact.at(q, s.time);
+    const so::GasState w = exact.at(q, s.hydro_time);
     coordinate.push_back(q);
     e_rho.push_back(w.density);
     e_v.push_back(w.velocity);
     e_p.push_back(w.pressure);
-    sim_v.push_back(sign * v[3 * i]);
+    sim_v.push_back(sign * v[3 * i] * s.scale_factor);  // comoving: v' = a v
   }
-  std::printf("time: %.6g\nparticles: %zu\n", s.time, s.count);
+  std::printf("time: %.6g\nparticles: %zu\n", s.hydro_time, s.count);
   report("L1_density", so::l1_per_particle(rho.data(), e_rho.data(), s.count),
          limit(o, "l1-density", NAN));
   report("L1_velocity", so::l1_per_particle(sim_v.data(), e_v.data(), s.count),
          limit(o, "l1-velocity", NAN));
   report("L1_pressure", so::l1_per_particle(P.data(), e_p.data(), s.count),
          limit(o, "l1-pressure", NAN));
-  report("L1_binned_density", so::l1_binned(coordinate.data(), rho.data(), s.count, -0.5, 0.5, 100,
-                                            [&](double q) { return exact.at(q, s.time).density; }));
+  report("L1_binned_density",
+         so::l1_binned(coordinate.data(), rho.data(), s.count, -0.5, 0.5, 100,
+                       [&](double q) { return exact.at(q, s.hydro_time).density; }));
 }
 
 // physics.md 8.2 / 10.2; examples/sedov_*: blast at the box centre.

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <stdexcept>
 
@@ -102,6 +103,31 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   s.dimension = dim.empty() ? 3 : static_cast<int>(dim[0]);
   for (int d = 0; d < 3; ++d) s.box[d] = box.size() >= 3 ? box[d] : box[0];
 
+  s.hydro_time = s.time;
+  if (H5Lexists(file, "Cosmology", H5P_DEFAULT) > 0) {
+    const hid_t c = H5Gopen2(file, "Cosmology", H5P_DEFAULT);
+    auto value = [&](const char* name) {
+      const std::vector<double> v = read_attribute(c, name);
+      if (v.empty()) fail(path, std::string("/Cosmology lacks ") + name);
+      return v[0];
+    };
+    s.scale_factor = value("Scale-factor");
+    const double a0 = value("a_beg"), H0 = value("H0 [internal units]");
+    const double Om = value("Omega_m"), OL = value("Omega_lambda"), Or = value("Omega_r"),
+                 Ok = value("Omega_k");
+    H5Gclose(c);
+    // integral da / (a^3 H) = integral dln a / (a^2 H), Simpson in ln a (w = -1).
+    auto f = [&](double x) {
+      const double a = std::exp(x);
+      return 1.0 /
+             (a * a * H0 * std::sqrt(Or / (a * a * a * a) + Om / (a * a * a) + Ok / (a * a) + OL));
+    };
+    const int n = 4000;
+    const double x0 = std::log(a0), h = (std::log(s.scale_factor) - x0) / n;
+    double sum = f(x0) + f(x0 + n * h);
+    for (int k = 1; k < n; ++k) sum += (k % 2 ? 4.0 : 2.0) * f(x0 + k * h);
+    s.hydro_time = sum * h / 3.0;
+  }
   const hid_t gas = H5Gopen2(file, "PartType0", H5P_DEFAULT);
   if (gas < 0) fail(path, "no /PartType0");
   for (const char* name :

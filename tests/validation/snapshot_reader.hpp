@@ -15,6 +15,11 @@ namespace sphs::validation {
 struct Snapshot {
   std::filesystem::path path;
   double time = 0.0;
+  // Comoving runs (a /Cosmology group): the scale factor, and the time of the primed
+  // variables, integral dt/a^2 from a_begin, in which a gamma = 5/3 gas follows the
+  // ordinary solutions (docs/cosmology.md "Comoving hydrodynamics"); otherwise 1 and time.
+  double scale_factor = 1.0;
+  double hydro_time = 0.0;
   int dimension = 3;
   std::array<double, 3> box{1.0, 1.0, 1.0};
   std::size_t count = 0;

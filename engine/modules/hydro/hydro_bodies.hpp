@@ -93,12 +93,20 @@ class HydroModule final : public HydroModuleBase {
     }
   }
 
+  // The expansion the pair loops of this pass see (comoving: the Hubble flow a^2 H in
+  // the primed velocities; docs/cosmology.md "Comoving hydrodynamics").
+  void prepare_pass(PassState& pass) override {
+    HydroModuleBase::prepare_pass(pass);
+    scheme_.set_hubble_flow(core_.time_line.hubble_flow(pass.now));
+  }
+
   // ---- dynamics of the gas (SpeciesDynamics; kick_drift.hpp) -------------------------
   void drift(ParticleData& p, ParticleRange r, integertime_t ti) override {
     integertime_t* ti_drift = p.ti_drift();
     for (std::size_t i = r.begin; i < r.end; ++i) {
       if (ti_drift[i] >= ti) continue;
-      sphs::drift<Dim>(scheme_, p, i, core_.time_line.drift_factor(ti_drift[i], ti));
+      sphs::drift<Dim>(scheme_, p, i, core_.time_line.drift_factor(ti_drift[i], ti),
+                       core_.time_line.prediction(ti_drift[i], ti));
       ti_drift[i] = ti;
     }
   }
@@ -117,9 +125,9 @@ class HydroModule final : public HydroModuleBase {
     if (pass.kicks_close())
       for (std::size_t i = r.begin; i < r.end; ++i) {
         if (!pass.is_active(p, i)) continue;
-        const double dt = tl.kick_second_half(p.ti_begin()[i], p.ti_end()[i]);
+        const KickFactors dt = tl.closing_kick(p.ti_begin()[i], p.ti_end()[i]);
         kick<Dim>(scheme_, p, i, dt, KickHalf::closing);
-        damp(p, i, dt);
+        damp(p, i, dt.hydro);
       }
     if (!reaction_pass_) return;
     // The reaction impulses of the cell's particles (conservative_pairs.hpp). The part
@@ -156,15 +164,19 @@ class HydroModule final : public HydroModuleBase {
 
   void limit_time_steps(ParticleData& p, ParticleRange r, const PassState& pass) override {
     const double criterion = core_.settings.time.acceleration_criterion;
+    const TimeLine& tl = core_.time_line;
     double* dt = p.column(Field::time_step);
     for (std::size_t i = r.begin; i < r.end; ++i) {
       if (!pass.is_active(p, i)) continue;
       double a2 = 0.0;
       for (int d = 0; d < Dim; ++d)
         a2 += p.at(Field::acceleration, i, d) * p.at(Field::acceleration, i, d);
-      lower_time_step(dt[i], double(scheme_.timestep(p, i)));
-      lower_time_step(
-          dt[i], acceleration_timestep(p.at(Field::smoothing_length, i), std::sqrt(a2), criterion));
+      // Steps of the primed variables (comoving: of integral dt/a^2) as times.
+      lower_time_step(dt[i], tl.hydro_step_as_time(double(scheme_.timestep(p, i)), pass.now));
+      lower_time_step(dt[i],
+                      tl.hydro_step_as_time(acceleration_timestep(p.at(Field::smoothing_length, i),
+                                                                  std::sqrt(a2), criterion),
+                                            pass.now));
     }
   }
 
@@ -173,9 +185,9 @@ class HydroModule final : public HydroModuleBase {
     for (std::size_t i = r.begin; i < r.end; ++i) {
       if (p.ti_begin()[i] != pass.now) continue;
       if (excess) excess[i] = 0;
-      const double dt = core_.time_line.kick_first_half(pass.now, p.ti_end()[i]);
+      const KickFactors dt = core_.time_line.opening_kick(pass.now, p.ti_end()[i]);
       kick<Dim>(scheme_, p, i, dt, KickHalf::opening);
-      damp(p, i, dt);
+      damp(p, i, dt.hydro);
     }
   }
 
@@ -183,8 +195,10 @@ class HydroModule final : public HydroModuleBase {
   // have been (end_new - begin)/2. The predicted v, A stay.
   void shorten_step(ParticleData& p, std::size_t i, integertime_t end_old, integertime_t end_new,
                     const PassState&) override {
-    const double dt_undo = core_.time_line.opening_kick_excess(p.ti_begin()[i], end_old, end_new);
-    if (conservative_pairs_) {
+    const KickFactors undo =
+        core_.time_line.opening_kick_excess_factors(p.ti_begin()[i], end_old, end_new);
+    const double dt_undo = undo.hydro;
+    if (conservative_pairs_) {  // never comoving (Driver): one length
       // The undo is given back at the step's close, where the pairs' share of it is
       // taken back pair by pair (conservative_pairs.hpp).
       double rates[impulse_components];
@@ -193,7 +207,7 @@ class HydroModule final : public HydroModuleBase {
       for (std::size_t q = 0; q < impulse_components; ++q) D[q] += rates[q] * dt_undo;
       p.ints(Field::wake_excess)[i] += end_old - end_new;
     }
-    undo_kick_core<Dim>(p, i, dt_undo);  // kick_drift.hpp (multimass: m v, m A)
+    undo_kick_core<Dim>(p, i, undo);  // kick_drift.hpp (multimass: m v, m A)
     scheme_.kick_extra(p, i, -dt_undo);
   }
 

@@ -20,6 +20,7 @@
 #include "hydro/classic/classic_parameters.hpp"
 #include "hydro/common/density_sums.hpp"
 #include "hydro/common/dissipation.hpp"
+#include "hydro/common/expansion.hpp"
 #include "hydro/common/hydro_view.hpp"
 #include "hydro/common/monaghan_viscosity.hpp"
 #include "hydro/loops.hpp"
@@ -31,7 +32,7 @@
 namespace sphs {
 
 template <int Dim, class K>
-class ClassicScheme {
+class ClassicScheme : public hydro::ComovingExpansion {
  public:
   static constexpr std::string_view name = "classic";
   static constexpr int dimension = Dim;
@@ -87,6 +88,9 @@ class ClassicScheme {
     p.at(Field::pressure, i) = P;
     p.at(Field::sound_speed, i) = rho > 0.0 ? eos_.sound_speed(rho, P) : 0.0;
     hydro::finish_standard_velocity_derivatives(p, i, rho);
+    // comoving: the divergence with the Hubble flow (the switches' input)
+    p.at(Field::velocity_divergence, i) =
+        physical_divergence<Dim>(p.at(Field::velocity_divergence, i));
     const double div = p.at(Field::velocity_divergence, i);
     double curl2 = 0.0;
     for (int d = 0; d < 3; ++d)
@@ -126,7 +130,8 @@ class ClassicScheme {
     const double dWbar = 0.5 * (dWi + dWj);  // physics.md 3.5
     double w = 0.0;
     for (int d = 0; d < Dim; ++d) w += (v.v[d][i] - v.v[d][j]) * g.dx[d];
-    w *= inv_r;  // w_ij = v_ij . r_hat_ij
+    w *= inv_r;                // w_ij = v_ij . r_hat_ij
+    w = approach_speed(w, r);  // the physical approach (comoving: with the Hubble flow)
     const double mj = v.m[j];
     const double rhoi = v.rho[i], rhoj = v.rho[j];
     // physics.md 4.2 (Springel & Hernquist 2002 eq. 13 form) with the number-based

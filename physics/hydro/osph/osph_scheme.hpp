@@ -26,6 +26,7 @@
 #include "eos/equation_of_state.hpp"
 #include "hydro/common/density_sums.hpp"
 #include "hydro/common/dissipation.hpp"
+#include "hydro/common/expansion.hpp"
 #include "hydro/common/hydro_view.hpp"
 #include "hydro/common/monaghan_viscosity.hpp"
 #include "hydro/common/weighted_density.hpp"
@@ -38,7 +39,7 @@
 namespace sphs {
 
 template <int Dim, class K>
-class OsphScheme {
+class OsphScheme : public hydro::ComovingExpansion {
  public:
   static constexpr std::string_view name = "osph";
   static constexpr int dimension = Dim;
@@ -77,6 +78,9 @@ class OsphScheme {
     const double H = p.at(Field::smoothing_length, i);
     // div v, curl v with the standard (mass) density of 5.1, before rho is replaced.
     hydro::finish_standard_velocity_derivatives(p, i, rho_std);
+    // comoving: the divergence with the Hubble flow (the switches' input)
+    p.at(Field::velocity_divergence, i) =
+        physical_divergence<Dim>(p.at(Field::velocity_divergence, i));
     const double A = p.at(Field::entropy, i);
     const double rho =
         params_.weighted_density
@@ -123,6 +127,7 @@ class OsphScheme {
     double w = 0.0;
     for (int d = 0; d < Dim; ++d) w += (v.v[d][i] - v.v[d][j]) * g.dx[d];
     w *= inv_r;
+    w = approach_speed(w, r);  // the physical approach (comoving: with the Hubble flow)
     const double mj = v.m[j];
     const double pressure = (v.P[i] + v.P[j]) / (v.rho[i] * v.rho[j]);  // physics.md 4.1
     const double Pi = hydro::MonaghanViscosity::pi_ij(v, i, j, w, params_.beta);

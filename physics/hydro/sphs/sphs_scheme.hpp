@@ -37,6 +37,7 @@
 #include "eos/equation_of_state.hpp"
 #include "hydro/common/density_sums.hpp"
 #include "hydro/common/dissipation.hpp"
+#include "hydro/common/expansion.hpp"
 #include "hydro/common/hydro_view.hpp"
 #include "hydro/common/quadratic_fit.hpp"
 #include "hydro/common/weighted_density.hpp"
@@ -51,7 +52,7 @@
 namespace sphs {
 
 template <int Dim, class K>
-class SphsScheme {
+class SphsScheme : public hydro::ComovingExpansion {
  public:
   static constexpr std::string_view name = "sphs";
   static constexpr int dimension = Dim;
@@ -257,6 +258,7 @@ class SphsScheme {
       curl2 += curl[d] * curl[d];
       gd2 += fit.grad_div[d] * fit.grad_div[d];
     }
+    div = physical_divergence<Dim>(div);  // comoving: with the Hubble flow
     p.at(Field::velocity_divergence, i) = div;
     if (params_.mass_dissipation && self_correction_ != 0.0)  // the density's self correction
       p.at(Field::density_mass_rate, i) -=
@@ -309,6 +311,9 @@ class SphsScheme {
       v2 += vij[d] * vij[d];
     }
     w *= inv_r;  // w_ij = v_ij . r_hat_ij
+    // What the dissipation sees: the pair's physical approach (comoving: with the
+    // Hubble flow; the adiabatic terms below keep the peculiar w).
+    const double w_flow = approach_speed(w, r);
     const double mj = v.m[j];
     const double rhoi = v.rho[i], rhoj = v.rho[j];
     const double Pi = v.P[i], Pj = v.P[j];
@@ -319,7 +324,8 @@ class SphsScheme {
     // Artificial viscosity, 6.4 (eqs. 29-31): only for approaching pairs; no 1/2
     // (decision 11.9, as transcribed [S]).
     double pi_ij = 0.0;
-    if (params_.viscosity && w < 0.0) pi_ij = -alpha_ij * (ci + cj - params_.beta * w) * w / rho_ij;
+    if (params_.viscosity && w_flow < 0.0)
+      pi_ij = -alpha_ij * (ci + cj - params_.beta * w_flow) * w_flow / rho_ij;
     // Pressure plus viscosity along grad_i Wbar_ij = K_ij r_hat (decision "SPHS pressure
     // force"): the OSPH force (4.1), normalised by f = 1/Omega (3.3) or not; the grad-h
     // force (4.2); or both, blended by the pressure jump of the pair.
@@ -346,7 +352,7 @@ class SphsScheme {
                              : mj * (pressure + pi_ij * K_ij) * inv_r;
     for (int d = 0; d < Dim; ++d) s.a[d] -= coeff * g.dx[d];
     // Viscous heating in energy-consistent form (6.4, [derived]): (gamma-1)/2 * ...
-    double rate = 0.5 * gm1 * mj * pi_ij * K_ij * w;
+    double rate = 0.5 * gm1 * mj * pi_ij * K_ij * w_flow;
     if (params_.energy_consistent && osph_share > 0.0) {
       // (gamma-1) [du_i/dt of the OSPH force - (P_i/rho_i^2) d rho_i/dt]: the force
       // does the work sum_j m_j P_i/(rho_i rho_j) v_ij . grad_i Wbar_ij on i (physics.md
@@ -357,7 +363,7 @@ class SphsScheme {
     }
 
     // Conservative dissipation (6.5, 6.6): D_ij = alpha_ij v^p L_ij K_ij / rho_ij.
-    const double vp = std::max(ci + cj - params_.beta * w, 0.0);  // v^p_sig,ij (6.5)
+    const double vp = std::max(ci + cj - params_.beta * w_flow, 0.0);  // v^p_sig,ij (6.5)
     const double D_per_alpha = vp * L * K_ij / rho_ij;
     const double D = alpha_ij * D_per_alpha;
     // [A_i - A_j (rho_j/rho_i)^(gamma-1)] rho_i^(gamma-1) = P_i/rho_i - P_j/rho_j = (gamma-1)(u_i -
@@ -394,7 +400,7 @@ class SphsScheme {
       }
     }
     s.A_rate += rate;
-    s.v_sig = std::fmax(s.v_sig, hydro::signal_velocity(ci, cj, w, params_.beta));
+    s.v_sig = std::fmax(s.v_sig, hydro::signal_velocity(ci, cj, w_flow, params_.beta));
   }
   void add(ForceLoop, View& v, std::size_t i, const ForceSums& s) const {
     for (int d = 0; d < Dim; ++d) v.a[d][i] += s.a[d];
