@@ -165,7 +165,8 @@ class Writer {
     const std::string where = "/" + groups_.back().name + "/" + name;
     const H5Handle d = io::write_dataset(group, name, type, data, n, columns);
     check(d.valid(), "dataset " + where);
-    check(io::write_unit_attributes(d.get(), io::unit_dimensions(name, meta_.gamma), meta_.units),
+    check(io::write_unit_attributes(d.get(), io::unit_dimensions(name, meta_.gamma), meta_.units,
+                                    meta_.scale_factor, !meta_.cosmology.empty()),
           "unit attributes of " + where);
     groups_.back().datasets.push_back({name, columns, xdmf_type, precision});
     // SWIFT's plural name for the same data (one copy: a hard link).

@@ -67,7 +67,8 @@ std::string expression(const UnitDimensions& dims) {
 
 }  // namespace
 
-bool write_unit_attributes(hid_t dataset, const UnitDimensions& dims, const UnitFactors& units) {
+bool write_unit_attributes(hid_t dataset, const UnitDimensions& dims, const UnitFactors& units,
+                           double scale_factor, bool comoving) {
   const double base[5] = {units.mass, units.length, units.time, units.current, units.temperature};
   static const char* names[5] = {"U_M exponent", "U_L exponent", "U_t exponent", "U_I exponent",
                                  "U_T exponent"};
@@ -81,16 +82,19 @@ bool write_unit_attributes(hid_t dataset, const UnitDimensions& dims, const Unit
   ok = ok && write_attribute_float_array(dataset, "h-scale exponent", 0.f);
   ok = ok && write_attribute_float_array(dataset, "a-scale exponent", dims.a_scale);
   ok = ok && write_attribute(dataset, "Expression for physical CGS units", expression(dims));
-  // Non-cosmological runs: a = 1, so both factors agree.
+  // Comoving runs store comoving values (physical = value a^exponent, SWIFT's meaning);
+  // otherwise a = 1 and both factors agree.
+  const double a_power = comoving ? std::pow(scale_factor, static_cast<double>(dims.a_scale)) : 1.0;
   ok = ok &&
        write_attribute(dataset, "Conversion factor to CGS (not including cosmological corrections)",
                        std::vector<double>{factor});
   ok = ok && write_attribute(dataset,
                              "Conversion factor to physical CGS (including cosmological "
                              "corrections)",
-                             std::vector<double>{factor});
-  ok = ok && write_attribute_int32_array(dataset, "Value stored as physical", 1);
-  ok = ok && write_attribute_int32_array(dataset, "Property can be converted to comoving", 0);
+                             std::vector<double>{factor * a_power});
+  ok = ok && write_attribute_int32_array(dataset, "Value stored as physical", comoving ? 0 : 1);
+  ok = ok && write_attribute_int32_array(dataset, "Property can be converted to comoving",
+                                         comoving ? 1 : 0);
   ok = ok && write_attribute(dataset, "Description", std::string(dims.description));
   return ok;
 }

@@ -24,6 +24,9 @@ UnitDimensions unit_dimensions(const std::string& dataset, double gamma);
 
 // Writes "U_M exponent" ... "Conversion factor to physical CGS (including
 // cosmological corrections)" and "Description" on an open dataset.
-bool write_unit_attributes(hid_t dataset, const UnitDimensions& dims, const UnitFactors& units);
+// Comoving runs (comoving = true): values are comoving, the physical factor includes
+// scale_factor^(a-scale exponent).
+bool write_unit_attributes(hid_t dataset, const UnitDimensions& dims, const UnitFactors& units,
+                           double scale_factor = 1.0, bool comoving = false);
 
 }  // namespace sphs::io

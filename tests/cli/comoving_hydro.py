@@ -113,12 +113,18 @@ with h5py.File(snaps[0]) as f, h5py.File(snaps[-1]) as g:
     m_gas0, m_dm0 = f["PartType0/Masses"][:].sum(), f["PartType1/Masses"][:].sum()
     m_gas1, m_dm1 = g["PartType0/Masses"][:].sum(), g["PartType1/Masses"][:].sum()
     n_gas, n_dm = len(f["PartType0/Masses"]), len(f["PartType1/Masses"])
+    rho_attrs = f["PartType0/Densities"].attrs
+    physical = rho_attrs["Conversion factor to physical CGS (including cosmological corrections)"][0]
+    plain = rho_attrs["Conversion factor to CGS (not including cosmological corrections)"][0]
+    stored_physical = rho_attrs["Value stored as physical"][0]
 print(f"Santa Barbara: {n_gas} gas, {n_dm} dark matter, f_b {m_gas0 / (m_gas0 + m_dm0):.6f}, "
       f"T {T.min():.4f}..{T.max():.4f} K at a = {a}")
 check(n_gas == n_dm == 16**3, "one gas and one dark-matter particle per lattice site")
 check(abs(m_gas0 / (m_gas0 + m_dm0) - 0.1) < 1e-12, "the gas holds Omega_b/Omega_m = 0.1 of the mass")
 check(abs(T.mean() / 100.0 - 1) < 1e-6, "the gas starts at Scene:initial_temperature = 100 K")
 check(m_gas1 == m_gas0 and m_dm1 == m_dm0, "the masses are kept")
+check(stored_physical == 0 and abs(physical / (plain * a**-3) - 1) < 1e-12,
+      "Densities are stored comoving, their physical factor includes a^-3 (SWIFT's attributes)")
 
 # --- refusals
 base = (source / "examples/comoving_sod_1d/params.yml").read_text()
