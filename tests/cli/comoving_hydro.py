@@ -10,6 +10,8 @@ hydrodynamics"):
 - examples/santa_barbara at 2 x 16^3 for a few steps: the gas of SWIFT's split holds
   Omega_b/Omega_m of the mass, starts at Scene:initial_temperature, and the run keeps
   the mass;
+- the Santa Barbara run stopped and continued from its checkpoint on one thread ends
+  bitwise as the straight run on two;
 - one-line refusals: gamma != 5/3, the isothermal gas, conservative pairs, a comoving
   gas without Gravity:comoving_baryon_softening.
 
@@ -125,6 +127,27 @@ check(abs(T.mean() / 100.0 - 1) < 1e-6, "the gas starts at Scene:initial_tempera
 check(m_gas1 == m_gas0 and m_dm1 == m_dm0, "the masses are kept")
 check(stored_physical == 0 and abs(physical / (plain * a**-3) - 1) < 1e-12,
       "Densities are stored comoving, their physical factor includes a^-3 (SWIFT's attributes)")
+
+# --- the same run, stopped after 2 steps and continued from its checkpoint: bitwise
+sb_args = ["-P", "Scene:particles_per_side=16", "-P", "Gravity:mesh_side_length=32", "-P",
+           "SPH:scheme=classic", "-P", "SPH:kernel=cubic", "-P", "SPH:neighbours=48", "-P",
+           "Snapshots:scale_factor_first=0.02", "-P", "Cosmology:a_end=0.0205", "-P",
+           "Restarts:enable=true"]
+params = source / "examples/santa_barbara/params.yml"
+work, r = run("santa_barbara_stopped", params, *sb_args, "--steps", "2")
+# continued on one thread: the same bits as the straight run on two
+r2 = subprocess.run([sphs, "run", str(params), "--threads", "1", *sb_args, "--restart", "restart"],
+                    cwd=work, capture_output=True, text=True)
+check(r.returncode == 0 and r2.returncode == 0, "a comoving gas run stops and restarts")
+straight = sorted((scratch / "santa_barbara/output").glob("santa_barbara_*.hdf5"))[-1]
+resumed = sorted((work / "output").glob("santa_barbara_*.hdf5"))[-1]
+same = True
+with h5py.File(straight) as f, h5py.File(resumed) as g:
+    for group in ("PartType0", "PartType1"):
+        for name in ("Coordinates", "Velocities", "InternalEnergies", "Densities"):
+            if name in f[group]:
+                same = same and np.array_equal(f[group][name][:], g[group][name][:])
+check(same, "the restarted comoving gas run (1 thread) ends bitwise as the straight one (2)")
 
 # --- refusals
 base = (source / "examples/comoving_sod_1d/params.yml").read_text()
