@@ -31,10 +31,10 @@ Gravity:
   eta: 0.025
   MAC: adaptive
   epsilon_fmm: 0.0001
-  comoving_DM_softening: 0.001      # Mpc (no dark matter here; required)
-  max_physical_DM_softening: 0.001
-  comoving_baryon_softening: 0.001  # Mpc
-  max_physical_baryon_softening: 0.001
+  comoving_DM_softening: 0.08       # Mpc (no dark matter here; required)
+  max_physical_DM_softening: 0.08
+  comoving_baryon_softening: 0.08   # Mpc: 1/25 of the mean separation
+  max_physical_baryon_softening: 0.08
   mesh_side_length: 32
 TimeIntegration:
   dt_max: 0.004                     # in ln a

@@ -114,3 +114,12 @@ add_test(NAME cli.comoving_hydro
                  $<TARGET_FILE:sphs_validate> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/comoving_hydro)
 set_tests_properties(cli.comoving_hydro PROPERTIES LABELS "cli;cosmology" TIMEOUT 600)
+
+# The Santa Barbara cluster at 2 x 16^3 to z = 0 with classic SPH (about 3 minutes on 2
+# threads): the halo's place, M_200 and gas fraction (tests/cli/santa_barbara.py).
+# SPHS-442 needs more particles than 16^3 puts in the halo (docs/cosmology.md).
+add_test(NAME validation.santa_barbara_classic_16
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/santa_barbara.py $<TARGET_FILE:sphs>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/santa_barbara_classic_16 16 classic)
+set_tests_properties(validation.santa_barbara_classic_16 PROPERTIES LABELS "validation"
+                     TIMEOUT 1800)
