@@ -2,6 +2,7 @@
 #include "cosmology/random_field.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace sphs::cosmology {
@@ -28,11 +29,15 @@ std::uint64_t counter_hash(std::uint64_t seed, std::uint64_t counter) {
 std::complex<double> unit_gaussian_mode(std::uint64_t seed, int n, int i, int j, int k) {
   const int h = n / 2;
   if ((i == 0 && j == 0 && k == 0) || i == h || j == h || k == h) return {0.0, 0.0};
-  auto linear = [n](int a, int b, int c) {
-    return (static_cast<std::uint64_t>(a) * n + b) * n + c;
+  // The signed wave numbers m = i or i - n, packed with an offset: the key of a mode is
+  // the same on every grid that holds it (docs/cosmology.md "Gaussian random field").
+  constexpr std::int64_t offset = std::int64_t{1} << 20;
+  auto key = [n](int a, int b, int c) {
+    auto m = [n](int x) { return static_cast<std::int64_t>(x <= n / 2 ? x : x - n) + offset; };
+    return static_cast<std::uint64_t>((m(a) << 42) | (m(b) << 21) | m(c));
   };
   const int pi = (n - i) % n, pj = (n - j) % n, pk = (n - k) % n;
-  const std::uint64_t self = linear(i, j, k), partner = linear(pi, pj, pk);
+  const std::uint64_t self = key(i, j, k), partner = key(pi, pj, pk);
   const std::uint64_t draw = self < partner ? self : partner;
   const double u1 = unit_interval(counter_hash(seed, 2 * draw));
   const double u2 = unit_interval(counter_hash(seed, 2 * draw + 1));

@@ -87,6 +87,27 @@ TEST(CosmologyRandomField, SameSeedSameBitsOtherSeedOtherField) {
   EXPECT_EQ(f(3, 14, 5), std::sqrt(P(kk) / f.volume()) * unit_gaussian_mode(7, 16, 3, 14, 5));
 }
 
+// A mode's amplitude depends on its wave numbers, not on the grid: every mode of a 16^3
+// grid has the same unit Gaussian on the 32^3 grid of the same seed (the 32^3 box adds
+// small scales to the 16^3 one instead of being another universe), and the field's
+// large-scale part is therefore the same at both resolutions.
+TEST(CosmologyRandomField, ModesAreTheSameOnEveryGrid) {
+  const int small = 16, large = 32;
+  int compared = 0;
+  for (int mx = -small / 2 + 1; mx < small / 2; ++mx)
+    for (int my = -small / 2 + 1; my < small / 2; ++my)
+      for (int mz = 0; mz < small / 2; ++mz) {
+        auto index = [](int m, int n) { return m >= 0 ? m : m + n; };
+        const auto z16 = unit_gaussian_mode(3, small, index(mx, small), index(my, small), mz);
+        const auto z32 = unit_gaussian_mode(3, large, index(mx, large), index(my, large), mz);
+        EXPECT_EQ(z16, z32) << "mode " << mx << " " << my << " " << mz;
+        ++compared;
+      }
+  EXPECT_EQ(compared, 15 * 15 * 8);
+  // Another seed gives other modes.
+  EXPECT_NE(unit_gaussian_mode(3, small, 1, 2, 3), unit_gaussian_mode(4, small, 1, 2, 3));
+}
+
 // The full grid, each mode from unit_gaussian_mode, through a complex 3D
 // transform: the Hermitian pairing makes the field real up to rounding, and
 // equal to the real transform of the stored half.
