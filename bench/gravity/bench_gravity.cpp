@@ -64,7 +64,7 @@ double gather_ns(Leaf& a, Leaf& b, int repeats) {
       for (std::size_t i = 0; i < 32; ++i) {
         const gravity::SinkSums f = gravity::p2p_gather<Periodic, Truncated>(
             s->x[i], s->y[i], s->z[i], s->eps[i], 99, src.x.data(), src.y.data(), src.z.data(),
-            src.m.data(), src.eps.data(), 0, 32, 1.0, 0.05);
+            src.m.data(), src.eps.data(), 0, 32, 1.0, 0.05, 4.5 * 0.05);
         s->ax[i] += f.ax;
         sink += f.potential;
       }

@@ -31,8 +31,10 @@ target_link_libraries(test_engine_canonical_order PRIVATE sphs_engine_instances 
 gtest_discover_tests(test_engine_canonical_order DISCOVERY_TIMEOUT 60)
 
 # Self-gravity through the engine: FMM vs direct summation, every pair once, momentum,
-# threads and restarts, a two-body orbit without hydro.
+# threads and restarts, a two-body orbit without hydro; periodic boxes against Ewald, small
+# periodic boxes (lattices, few top cells), the mesh step, comoving runs.
 add_executable(test_engine_gravity test_gravity.cpp test_gravity_periodic.cpp
-                                   test_gravity_mesh_step.cpp test_comoving.cpp)
+                                   test_gravity_small_box.cpp test_gravity_mesh_step.cpp
+                                   test_comoving.cpp)
 target_link_libraries(test_engine_gravity PRIVATE sphs_engine_instances GTest::gtest_main)
 gtest_discover_tests(test_engine_gravity DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gravity)

@@ -9,6 +9,7 @@ set(SPHS_GRAVITY_TESTS
   test_derivative_tensors.cpp
   test_multipole_operators.cpp
   test_mac.cpp
+  test_cell_image.cpp
 )
 add_executable(sphs_gravity_tests ${SPHS_GRAVITY_TESTS})
 target_include_directories(sphs_gravity_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

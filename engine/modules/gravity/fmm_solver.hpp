@@ -1,21 +1,25 @@
 // The fast multipole method of one expansion order P on the space's tree
 // (docs/gravity.md "Tree walk"): the bodies of the gravity tasks.
 //
-// Each walk starts at its task cell A and every top cell B (with a periodic box,
-// B's nearest image as seen from A) and recurses:
+// Each walk starts at its task cell A and every top cell B and recurses; every
+// cell pair (a, b) is seen through b's nearest image from a (in a periodic box,
+// gravity/cell_image.hpp, docs/gravity.md "Periodic images of cells"):
 //   accept(a, b) (MAC, separated by more than the softening)  -> M2L into a;
 //   a a leaf, b a leaf                                         -> P2P into a's particles;
 //   a a leaf, b accepted for M2P                               -> M2P into a's particles;
 //   otherwise split a (if not a leaf and at least as large as b) or b.
-// Pairs beyond the tree's cut-off (r_cut_max r_s) are the mesh's alone. The far-
-// and near-field tasks run the same walk, each doing its own kind of interaction.
-// A walk writes only into A's cells and slots, in the tree's canonical order.
+// M2L and M2P need an image that is every particle pair's nearest; P2P takes each
+// pair's own. Pairs beyond the tree's cut-off (r_cut_max r_s) are the mesh's alone.
+// The far- and near-field tasks run the same walk, each doing its own kind of
+// interaction. A walk writes only into A's cells and slots, in the tree's
+// canonical order.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <vector>
 
+#include "gravity/cell_image.hpp"
 #include "gravity/mac.hpp"
 #include "gravity/multipole.hpp"
 #include "gravity/p2p.hpp"
@@ -56,10 +60,10 @@ class FmmSolver final : public GravitySolver {
   void combine(int cell);
   void prepare_sinks(int cell);
   void walk_from(std::size_t t, Kind kind);
-  void visit(int a, int b, const Vector3& shift, Kind kind);
+  void visit(int a, int b, Kind kind);
   bool accept_m2l(const CellGravity& a, const CellGravity& b, double distance) const;
   bool accept_m2p(const CellGravity& a, const CellGravity& b, double distance) const;
-  void p2p(int a, int b, const Vector3& shift);
+  void p2p(int a, int b, const gravity::CellImage& image);
   template <bool Periodic, bool Truncated>
   void p2p_pairs(int a, int b, const Vector3& shift);
   void m2p(int a, int b, const Vector3& shift);

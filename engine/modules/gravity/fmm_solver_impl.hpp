@@ -168,20 +168,8 @@ template <int P>
 void FmmSolver<P>::walk_from(std::size_t t, Kind kind) {
   const int A = core_.space.task_cells()[t];
   if (cells_[static_cast<std::size_t>(A)].active == 0) return;
-  const Vector3& zA = cells_[static_cast<std::size_t>(A)].multipole.centre_of_mass;
-  const Box& box = core_.box;
-  for (int B = 0; B < core_.space.top_count(); ++B) {
-    if (state_.layout.range(B).count() == 0) continue;
-    Vector3 shift{};
-    if (box.periodic) {
-      const Vector3& zB = cells_[static_cast<std::size_t>(B)].multipole.centre_of_mass;
-      for (int d = 0; d < 3; ++d) {
-        const double dx = zA[d] - zB[d];
-        shift[d] = dx - box.nearest(dx, d);  // source image at x_b + shift
-      }
-    }
-    visit(A, B, shift, kind);
-  }
+  for (int B = 0; B < core_.space.top_count(); ++B)
+    if (state_.layout.range(B).count() > 0) visit(A, B, kind);
 }
 
 template <int P>
@@ -206,29 +194,28 @@ bool FmmSolver<P>::accept_m2p(const CellGravity& a, const CellGravity& b, double
                                    g.epsilon_fmm, a.min_old_acceleration);
 }
 
+// Each pair of cells is seen through its own nearest image (docs/gravity.md "Periodic
+// images of cells"): the cut-off bounds every pair's nearest-image distance, M2L and
+// M2P need the image to be every pair's nearest, P2P finds each pair's own.
 template <int P>
-void FmmSolver<P>::visit(int a, int b, const Vector3& shift, Kind kind) {
+void FmmSolver<P>::visit(int a, int b, Kind kind) {
   CellGravity& ca = cells_[static_cast<std::size_t>(a)];
   const CellGravity& cb = cells_[static_cast<std::size_t>(b)];
   if (ca.active == 0 || cb.multipole.mass == 0.0) return;
-  const Vector3& za = ca.multipole.centre_of_mass;
-  const Vector3& zb = cb.multipole.centre_of_mass;
-  double d2 = 0.0;
-  for (int d = 0; d < 3; ++d) {
-    const double dx = za[d] - zb[d] - shift[d];
-    d2 += dx * dx;
-  }
-  const double distance = std::sqrt(d2);
+  const gravity::CellImage image =
+      gravity::nearest_cell_image(ca.multipole.centre_of_mass, cb.multipole.centre_of_mass, ca.rho,
+                                  cb.rho, core_.box.periodic ? core_.box.size[0] : 0.0);
+  const double distance = image.distance;
   const std::int64_t sources = state_.layout.range(b).count();
   if (r_cut_ > 0.0 && distance - ca.rho - cb.rho > r_cut_) {
     if (kind == Kind::far) ca.far_count += sources;  // the mesh's alone
     return;
   }
-  if (accept_m2l(ca, cb, distance)) {
+  if (image.unique && accept_m2l(ca, cb, distance)) {
     if (kind == Kind::far) {
-      gravity::Multipole<P> image = cb.multipole;
-      for (int d = 0; d < 3; ++d) image.centre_of_mass[d] += shift[d];
-      gravity::m2l<P>(image, far_potential(), G_, fields_[static_cast<std::size_t>(a)]);
+      gravity::Multipole<P> source = cb.multipole;
+      for (int d = 0; d < 3; ++d) source.centre_of_mass[d] += image.shift[d];
+      gravity::m2l<P>(source, far_potential(), G_, fields_[static_cast<std::size_t>(a)]);
       ca.far_count += sources;
     }
     return;
@@ -237,29 +224,33 @@ void FmmSolver<P>::visit(int a, int b, const Vector3& shift, Kind kind) {
   const Cell& cell_b = core_.space.cell(b);
   if (cell_a.is_block()) {
     if (cell_b.is_block()) {
-      if (kind == Kind::near) p2p(a, b, shift);
+      if (kind == Kind::near) p2p(a, b, image);
       return;
     }
-    if (accept_m2p(ca, cb, distance)) {
-      if (kind == Kind::near) m2p(a, b, shift);
+    if (image.unique && accept_m2p(ca, cb, distance)) {
+      if (kind == Kind::near) m2p(a, b, image.shift);
       return;
     }
   }
   if (!cell_a.is_block() && (cell_b.is_block() || ca.rho >= cb.rho)) {
     for (int k = 0; k < cell_a.child_count; ++k)
-      visit(cell_a.children[static_cast<std::size_t>(k)], b, shift, kind);
+      visit(cell_a.children[static_cast<std::size_t>(k)], b, kind);
   } else {
     for (int k = 0; k < cell_b.child_count; ++k)
-      visit(a, cell_b.children[static_cast<std::size_t>(k)], shift, kind);
+      visit(a, cell_b.children[static_cast<std::size_t>(k)], kind);
   }
 }
 
 // Softened (and, with a mesh, truncated) pairs; the larger softening of the two.
+// Through a unique image every pair's separation is already its nearest image's and
+// the per-pair wrap is skipped; otherwise each pair finds its own.
 template <int P>
-void FmmSolver<P>::p2p(int a, int b, const Vector3& shift) {
+void FmmSolver<P>::p2p(int a, int b, const gravity::CellImage& image) {
+  const Vector3& shift = image.shift;
   if (!core_.box.periodic) return p2p_pairs<false, false>(a, b, shift);
-  if (state_.r_s > 0.0) return p2p_pairs<true, true>(a, b, shift);
-  return p2p_pairs<true, false>(a, b, shift);
+  if (state_.r_s > 0.0)
+    return image.unique ? p2p_pairs<false, true>(a, b, shift) : p2p_pairs<true, true>(a, b, shift);
+  return image.unique ? p2p_pairs<false, false>(a, b, shift) : p2p_pairs<true, false>(a, b, shift);
 }
 
 template <int P>
@@ -272,7 +263,7 @@ void FmmSolver<P>::p2p_pairs(int a, int b, const Vector3& shift) {
     const gravity::SinkSums s = gravity::p2p_gather<Periodic, Truncated>(
         state_.x[i] - shift[0], state_.y[i] - shift[1], state_.z[i] - shift[2], state_.softening[i],
         i, state_.x.data(), state_.y.data(), state_.z.data(), state_.mass.data(),
-        state_.softening.data(), rb.begin, rb.end, L, state_.r_s);
+        state_.softening.data(), rb.begin, rb.end, L, state_.r_s, r_cut_);
     state_.near_ax[i] += G_ * s.ax;
     state_.near_ay[i] += G_ * s.ay;
     state_.near_az[i] += G_ * s.az;
