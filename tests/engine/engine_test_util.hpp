@@ -99,6 +99,23 @@ inline SchemeChoice scheme_choice(int dim, const char* scheme, const char* kerne
   return c;
 }
 
+// n dark-matter particles of mass 1/n spread at random over the unit box, velocities
+// uniform in [-1/2, 1/2); ids first_id, first_id + 1, ...
+inline ParticleData random_dark_matter(std::size_t n, unsigned seed, std::int64_t first_id) {
+  ParticleData dm(n, collisionless_fields());
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      dm.at(Field::position, i, d) = u(rng);
+      dm.at(Field::velocity, i, d) = u(rng) - 0.5;
+    }
+    dm.at(Field::mass, i) = 1.0 / double(n);
+    dm.id()[i] = first_id + static_cast<std::int64_t>(i);
+  }
+  return dm;
+}
+
 // Settings for the small engine runs: small task cells (many of them), t in [0, 1]
 // with dt_max 1e-2.
 inline EngineSettings small_run_settings(int threads, int neighbours) {

@@ -48,18 +48,7 @@ ParticleData shuffled(const ParticleData& p, unsigned seed) {
 
 // n dark matter particles spread over the unit box with random velocities.
 ParticleData dark_matter(std::size_t n, unsigned seed) {
-  ParticleData dm(n, collisionless_fields());
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) {
-      dm.at(Field::position, i, d) = u(rng);
-      dm.at(Field::velocity, i, d) = u(rng) - 0.5;
-    }
-    dm.at(Field::mass, i) = 1.0 / double(n);
-    dm.id()[i] = static_cast<std::int64_t>(100000 + i);
-  }
-  return dm;
+  return test::random_dark_matter(n, seed, 100000);
 }
 
 void run_steps(Simulation& sim, int steps) {

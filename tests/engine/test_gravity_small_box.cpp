@@ -31,18 +31,6 @@ ParticleData lattice(int n, double offset) {
   return dm;
 }
 
-ParticleData random_box(std::size_t n, unsigned seed) {
-  ParticleData dm(n, collisionless_fields());
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) dm.at(Field::position, i, d) = u(rng);
-    dm.at(Field::mass, i) = 1.0 / double(n);
-    dm.id()[i] = static_cast<std::int64_t>(i + 1);
-  }
-  return dm;
-}
-
 // The default split (a_smooth 1.25, r_cut_max 4.5), which an 8-cell mesh cannot
 // hold (2 a_smooth r_cut_max < N_mesh): there r_cut_max 3.
 EngineSettings small_box_settings(int threads, int mesh) {
@@ -111,42 +99,46 @@ TEST(GravitySmallBox, LatticeFeelsNoForce) {
       }
 }
 
-// Random particles against the exact Ewald sum (every sink). Measured (median / 99th
-// percentile of |a - a_Ewald| / |a_Ewald|): mesh 8 (r_cut_max 3) 0.022 / 0.10 and
-// 0.018 / 0.12; meshes 16 to 64 at most 0.0089 / 0.047. With the wrong images: 99th
-// percentiles 0.15 to 3.0, medians up to 0.25. 1 and 2 threads give the same bits.
+// Random particles (three sets of 216 and of 512) against the exact Ewald sum, every
+// sink. Measured, median / 99th percentile of |a - a_Ewald| / |a_Ewald|: mesh 8
+// (r_cut_max 3) at most 0.023 / 0.13, meshes 16 to 64 at most 0.010 / 0.067. With the
+// wrong images of cells: 99th percentiles 0.14 to 2.6 (216: one set of three, 0.16 to
+// 0.55), medians up to 0.23. 1 and 2 threads give the same bits.
 TEST(GravitySmallBox, RandomParticlesAgainstEwald) {
-  for (std::size_t n : {216u, 512u}) {
-    ParticleSet ic;
-    ic.dark_matter() = random_box(n, 5u);
-    gravity::GravityField exact;  // in the engine's (canonical) order, the same for every mesh
-    std::vector<std::int64_t> order;
-    for (int mesh : {8, 16, 32, 64}) {
-      const EngineSettings es = small_box_settings(1, mesh);
-      auto sim = make_simulation(kChoice, ic, test::unit_box(3, true), es);
-      sim->compute_hydro();
-      sim->compute_hydro();
-      const ParticleData& p = sim->particle_set().dark_matter();
-      if (order.empty()) {
-        const test::PointColumns c = test::point_columns(sim->particle_set(), es.gravity);
-        std::vector<std::size_t> sinks(n);
-        for (std::size_t i = 0; i < n; ++i) sinks[i] = i;
-        exact = gravity::periodic_direct_summation(c.points(), 1.0, 1.0, sinks);
-        order.assign(p.id(), p.id() + n);
+  for (std::size_t n : {216u, 512u})
+    for (unsigned seed : {5u, 6u, 7u}) {
+      ParticleSet ic;
+      ic.dark_matter() = test::random_dark_matter(n, seed, 1);
+      gravity::GravityField exact;  // in the engine's (canonical) order, the same for every mesh
+      std::vector<std::int64_t> order;
+      for (int mesh : {8, 16, 32, 64}) {
+        const EngineSettings es = small_box_settings(1, mesh);
+        auto sim = make_simulation(kChoice, ic, test::unit_box(3, true), es);
+        sim->compute_hydro();
+        sim->compute_hydro();
+        const ParticleData& p = sim->particle_set().dark_matter();
+        if (order.empty()) {
+          const test::PointColumns c = test::point_columns(sim->particle_set(), es.gravity);
+          std::vector<std::size_t> sinks(n);
+          for (std::size_t i = 0; i < n; ++i) sinks[i] = i;
+          exact = gravity::periodic_direct_summation(c.points(), 1.0, 1.0, sinks);
+          order.assign(p.id(), p.id() + n);
+        }
+        ASSERT_TRUE(std::equal(order.begin(), order.end(), p.id()));
+        const std::vector<double> e = test::relative_errors(sim->particle_set(), exact);
+        const double median = test::percentile(e, 0.5), p99 = test::percentile(e, 0.99);
+        std::printf("random %zu seed %u, mesh %d: median %.3g, 99th percentile %.3g\n", n, seed,
+                    mesh, median, p99);
+        EXPECT_LT(median, mesh == 8 ? 0.03 : 0.012) << n << " particles, mesh " << mesh;
+        EXPECT_LT(p99, mesh == 8 ? 0.15 : 0.08) << n << " particles, mesh " << mesh;
+        if (mesh != 16) continue;
+        auto two =
+            make_simulation(kChoice, ic, test::unit_box(3, true), small_box_settings(2, mesh));
+        two->compute_hydro();
+        two->compute_hydro();
+        test::expect_bitwise_equal(sim->particle_set(), two->particle_set(), "1 vs 2 threads");
       }
-      ASSERT_TRUE(std::equal(order.begin(), order.end(), p.id()));
-      const std::vector<double> e = test::relative_errors(sim->particle_set(), exact);
-      const double median = test::percentile(e, 0.5), p99 = test::percentile(e, 0.99);
-      std::printf("random %zu, mesh %d: median %.3g, 99th percentile %.3g\n", n, mesh, median, p99);
-      EXPECT_LT(median, mesh == 8 ? 0.03 : 0.012) << n << " particles, mesh " << mesh;
-      EXPECT_LT(p99, mesh == 8 ? 0.15 : 0.06) << n << " particles, mesh " << mesh;
-      if (mesh != 16) continue;
-      auto two = make_simulation(kChoice, ic, test::unit_box(3, true), small_box_settings(2, mesh));
-      two->compute_hydro();
-      two->compute_hydro();
-      test::expect_bitwise_equal(sim->particle_set(), two->particle_set(), "1 vs 2 threads");
     }
-  }
 }
 
 }  // namespace
