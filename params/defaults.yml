@@ -275,6 +275,17 @@ TimeIntegration:
 #   w_0: -1        # real: dark energy equation of state today
 #   w_a: 0         # real: its evolution: w(a) = w_0 + w_a (1 - a)
 
+# Cooling: Radiative cooling of the gas (docs/cooling.md): constant Lambda / n_H^2 or primordial
+# H/He in collisional ionisation equilibrium, integrated exactly over each step; a run cools exactly
+# when this section is present with a model other than none (optional section, not used by this
+# file)
+# Cooling:
+#   model:                    # string, one of none | constant_lambda | primordial_cie, required: none, constant_lambda (Lambda / n_H^2 = lambda_nH2_cgs, SWIFT's model) or primordial_cie (H/He in collisional ionisation equilibrium, the rates of Katz, Weinberg & Hernquist 1996)
+#   H_mass_fraction: 0.76     # real in (0, 1]: hydrogen mass fraction X (the rest is helium)
+#   minimum_temperature: 100  # real >= 0 [K]: the gas does not cool below this temperature (gas below it is not heated)
+#   lambda_nH2_cgs: 0         # real >= 0 [erg cm^3 s^-1]: constant_lambda: the cooling rate divided by n_H^2 (required there, unused by the other models)
+#   cooling_tstep_mult: 0     # real >= 0: time-step limit dt <= cooling_tstep_mult u / |du/dt| of the cooling; 0: no limit (the update is exact for any step)
+
 # Snapshots: HDF5 snapshots with an XDMF sidecar
 Snapshots:
   enable: true           # bool: write snapshots

@@ -19,6 +19,10 @@ add_library(sphs_physics STATIC
   cosmology/constrained_peak.cpp
   cosmology/lagrangian_perturbations.cpp
   cosmology/initial_conditions.cpp
+  cooling/ionisation_equilibrium.cpp
+  cooling/cooling_function.cpp
+  cooling/cooling_curve.cpp
+  cooling/cooling_model.cpp
 )
 target_include_directories(sphs_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The error types (support/errors.hpp) live in physics, the lowest layer; the engine

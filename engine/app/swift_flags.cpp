@@ -17,7 +17,6 @@ struct Unsupported {
 
 constexpr std::array unsupported_flags{
     Unsupported{"-g,--external-gravity", "--external-gravity", "no external potentials"},
-    Unsupported{"-C,--cooling", "--cooling", "no cooling"},
     Unsupported{"--temperature", "--temperature", "no temperature calculation"},
     Unsupported{"-F,--star-formation", "--star-formation", "no star formation"},
     Unsupported{"-S,--stars", "--stars", "no stars"},
@@ -50,6 +49,8 @@ void add_swift_flags(CLI::App* command, SwiftFlags& flags) {
       ->group(group);
   command->add_flag("--limiter", flags.limiter, "requires TimeIntegration:limiter: true")
       ->group(group);
+  command->add_flag("-C,--cooling", flags.cooling, "requires a Cooling section with a model")
+      ->group(group);
   command->add_flag("-D,--drift-all", flags.drift_all, "drift every particle every step")
       ->group(group);
   for (const Unsupported& u : unsupported_flags)
@@ -72,6 +73,10 @@ void check_swift_flags(const SwiftFlags& flags, const Parameters& params) {
   if (flags.self_gravity && !params.has_section("Gravity"))
     throw InputError("--self-gravity: " + file +
                      " has no Gravity section (sphs runs self-gravity exactly when it has one)");
+  if (flags.cooling &&
+      (!params.has_section("Cooling") || params.get_string("Cooling", "model") == "none"))
+    throw InputError("--cooling: " + file +
+                     " has no Cooling section with a model (sphs cools exactly when it has one)");
   if (flags.limiter && !params.get_bool("TimeIntegration", "limiter"))
     throw InputError("--limiter: contradicts " +
                      params.message("TimeIntegration", "limiter", "false"));

@@ -13,7 +13,7 @@ namespace sphs {
 class Parameters;
 
 struct SwiftFlags {
-  bool hydro = false, self_gravity = false, cosmology = false, limiter = false;
+  bool hydro = false, self_gravity = false, cosmology = false, limiter = false, cooling = false;
   bool drift_all = false;
   std::vector<std::string> unsupported;  // the flags given that name physics sphs lacks
 };

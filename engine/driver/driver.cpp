@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/state_archive.hpp"
 #include "driver/particle_state.hpp"
+#include "modules/cooling/cooling_module.hpp"
 #include "modules/dark_matter/dark_matter_module.hpp"
 #include "modules/gravity/gravity_module.hpp"
 
@@ -53,6 +54,11 @@ Driver::Driver(ParticleSet particles, const Box& box, const EngineSettings& sett
   if (core_.particles.size(Species::dark_matter) > 0)
     modules_.push_back(std::make_unique<DarkMatterModule>(core_));
   if (settings.gravity.enabled) modules_.push_back(std::make_unique<GravityModule>(core_));
+  if (settings.cooling.enabled()) {
+    if (core_.particles.size(Species::gas) == 0)
+      throw InputError("Cooling: these initial conditions hold no gas to cool");
+    modules_.push_back(std::make_unique<CoolingModule>(core_));
+  }
 
   // Fields: what the modules ask for, and the positions at the last rebuild (the
   // space's criterion).
@@ -188,9 +194,9 @@ void Driver::drift_all_to(double t) {
 ParticleSet Driver::drifted_state(double t) {
   drift_all_to(t);
   // What statistics.txt reads, and the acceleration terms the velocities need.
-  FieldSet fields{Field::position,         Field::velocity, Field::mass,
-                  Field::density,          Field::entropy,  Field::potential,
-                  Field::mesh_acceleration};
+  FieldSet fields{Field::position,          Field::velocity,       Field::mass,
+                  Field::density,           Field::entropy,        Field::potential,
+                  Field::mesh_acceleration, Field::radiated_energy};
   for (std::size_t f = 0; f < field_count; ++f)
     if (has_tag(static_cast<Field>(f), acceleration_term)) fields.add(static_cast<Field>(f));
   ParticleSet copy;

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cosmology/cosmology.hpp"
+#include "modules/cooling/cooling_settings.hpp"
 #include "modules/gravity/gravity_settings.hpp"
 #include "smoothing_length/smoothing_length.hpp"
 #include "space/space.hpp"
@@ -52,6 +53,7 @@ struct EngineSettings {
   TimeLineSettings time;
   GravitySettings gravity;
   CosmologySettings cosmology;
+  CoolingSettings cooling;
   int threads = 1;
   bool drift_all = false;  // drift every cell every step (debugging, as SWIFT's --drift-all)
 };

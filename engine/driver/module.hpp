@@ -2,9 +2,9 @@
 // its task types, the edges that hook its tasks to the driver's fixed points and
 // its task bodies (docs/architecture.md "The driver and its modules"). The
 // driver runs steps; the modules say what a step does. Today: time_integration (drift, kicks, time
-// steps, limiter: always present), hydro (the SPH loops, per scheme) and
-// dark_matter (collisionless particles); gravity, cooling and communication
-// arrive the same way.
+// steps, limiter: always present), hydro (the SPH loops, per scheme),
+// dark_matter (collisionless particles), gravity and cooling; communication
+// arrives the same way.
 //
 // Per rebuild the driver calls build() of every module in order (time_integration
 // first: it creates the anchors every other module hooks onto). Per pass:
@@ -37,9 +37,11 @@ class StateReader;
 
 // The fixed points of one task cell, made by the time-integration module: after
 // drift, the closing kick (every force summed before it), the time step, the
-// limiter (-1 without it) and the opening kick.
+// limiter (-1 without it) and the opening kick; and end_force, made by the hydro
+// module in cells with gas (-1 otherwise): after it the gas's hydrodynamic rates are final.
 struct CellAnchors {
   TaskId drift = -1, kick2 = -1, timestep = -1, limiter = -1, kick1 = -1;
+  TaskId end_force = -1;
 };
 
 // The state a run's modules share; owned by the driver.

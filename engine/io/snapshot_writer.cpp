@@ -213,6 +213,7 @@ class Writer {
     field(g, gas, Field::entropy, "Entropy");
     field(g, gas, Field::acceleration, "Acceleration");
     field(g, gas, Field::viscosity_alpha, "ViscosityAlpha");
+    field(g, gas, Field::radiated_energy, "RadiatedEnergies");
     gravity_fields(g, gas);
     dataset(g, "TimeBin", H5T_NATIVE_INT8, gas.time_bin(), n, 1, "Char", 1);
   }

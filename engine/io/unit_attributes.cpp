@@ -40,6 +40,8 @@ UnitDimensions unit_dimensions(const std::string& dataset, double gamma) {
     return D{{0, 2, -2, 0, 0}, -1, "Gravitational potentials of the particles"};
   if (dataset == "ViscosityAlpha")
     return D{{0, 0, 0, 0, 0}, 0, "Artificial viscosity coefficients alpha of the particles"};
+  if (dataset == "RadiatedEnergies")
+    return D{{1, 2, -2, 0, 0}, 0, "Energies the particles have radiated since the start"};
   if (dataset == "TimeBin")
     return D{{0, 0, 0, 0, 0}, 0, "Time bins (the step is the longest step / 2^bin)"};
   return D{};

@@ -13,7 +13,7 @@ namespace {
 
 // Long-double sums over particles in index order, species after species.
 struct Sums {
-  long double kinetic = 0, internal = 0, potential = 0, mass = 0;
+  long double kinetic = 0, internal = 0, potential = 0, mass = 0, radiated = 0;
   long double p[3] = {0, 0, 0}, l[3] = {0, 0, 0};
 
   void add(const ParticleData& part, const std::array<double, 3>& centre,
@@ -27,8 +27,12 @@ struct Sums {
                           part.column(Field::velocity, 2)};
     // Self-gravity: (1/2) sum m phi (each pair once; phi of the particle's last force).
     const double* phi = part.has(Field::potential) ? part.column(Field::potential) : nullptr;
+    // Radiative cooling: the energy each particle has radiated.
+    const double* rad =
+        part.has(Field::radiated_energy) ? part.column(Field::radiated_energy) : nullptr;
     for (std::size_t i = 0; i < n; ++i) {
       if (phi) potential += 0.5L * m[i] * phi[i];
+      if (rad) radiated += rad[i];
       const double r[3] = {x[0][i] - centre[0], x[1][i] - centre[1], x[2][i] - centre[2]};
       const double u[3] = {v[0][i], v[1][i], v[2][i]};
       mass += m[i];
@@ -53,6 +57,7 @@ struct Sums {
       s.angular_momentum[d] = static_cast<double>(l[d]);
     }
     s.mass = static_cast<double>(mass);
+    s.radiated_energy = static_cast<double>(radiated);
     return s;
   }
 };
@@ -77,8 +82,8 @@ GlobalStatistics compute_statistics(const ParticleSet& particles,
 }
 
 StatisticsFile::StatisticsFile(const std::filesystem::path& file, const UnitSystem& u, bool append,
-                               bool comoving)
-    : file_(file), comoving_(comoving) {
+                               bool comoving, bool radiated)
+    : file_(file), comoving_(comoving), radiated_(radiated) {
   std::error_code ec;
   const bool continuing = append && std::filesystem::exists(file, ec);
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
@@ -98,11 +103,16 @@ StatisticsFile::StatisticsFile(const std::filesystem::path& file, const UnitSyst
       "[M L^2 T^-2]", "[M L^2 T^-2]", "[M L T^-1]", "[M L T^-1]", "[M L T^-1]", "[M L^2 T^-1]",
       "[M L^2 T^-1]", "[M L^2 T^-1]", "[M]");
   std::string text = header;
-  if (comoving_) {
-    // Two more columns: the scale factor and the redshift (the header's last two lines).
+  // More columns at the ends of the header's last two lines (names, units).
+  auto add_column = [&text](const char* name, const char* unit) {
     const std::size_t names = text.rfind("\n", text.size() - 2);
-    text.insert(names, fmt::format(" {:>24} {:>24}", "a", "z"));
-    text.insert(text.size() - 1, fmt::format(" {:>24} {:>24}", "[-]", "[-]"));
+    text.insert(names, fmt::format(" {:>24}", name));
+    text.insert(text.size() - 1, fmt::format(" {:>24}", unit));
+  };
+  if (radiated_) add_column("E_rad", "[M L^2 T^-2]");
+  if (comoving_) {
+    add_column("a", "[-]");
+    add_column("z", "[-]");
   }
   std::fputs(text.c_str(), out_);
   std::fflush(out_);
@@ -120,6 +130,7 @@ void StatisticsFile::write(double time, const GlobalStatistics& s, double scale_
       time, s.kinetic_energy, s.internal_energy, s.potential_energy, s.total_energy, s.momentum[0],
       s.momentum[1], s.momentum[2], s.angular_momentum[0], s.angular_momentum[1],
       s.angular_momentum[2], s.mass);
+  if (radiated_) line.insert(line.size() - 1, fmt::format(" {:>24.16e}", s.radiated_energy));
   if (comoving_)
     line.insert(line.size() - 1,
                 fmt::format(" {:>24.16e} {:>24.16e}", scale_factor, 1.0 / scale_factor - 1.0));

@@ -19,6 +19,7 @@ struct GlobalStatistics {
   std::array<double, 3> momentum{};          // sum m v
   std::array<double, 3> angular_momentum{};  // sum m (x - centre) x v
   double mass = 0;
+  double radiated_energy = 0;  // sum of Field::radiated_energy (radiative cooling)
 };
 
 // `internal_energy`: specific internal energy u_i per particle (from the EoS,
@@ -40,9 +41,10 @@ GlobalStatistics compute_statistics(const ParticleSet& particles,
 class StatisticsFile {
  public:
   // `append`: continue an existing file (restarts) without a second header. `comoving`:
-  // two more columns, the scale factor a and the redshift z.
+  // two more columns, the scale factor a and the redshift z. `radiated`: one more after
+  // the mass (before a, z), E_rad, the energy the gas has radiated (radiative cooling).
   StatisticsFile(const std::filesystem::path& file, const UnitSystem& units, bool append = false,
-                 bool comoving = false);
+                 bool comoving = false, bool radiated = false);
   ~StatisticsFile();
   StatisticsFile(const StatisticsFile&) = delete;
   StatisticsFile& operator=(const StatisticsFile&) = delete;
@@ -54,6 +56,7 @@ class StatisticsFile {
   std::filesystem::path file_;
   std::FILE* out_ = nullptr;
   bool comoving_ = false;
+  bool radiated_ = false;
 };
 
 }  // namespace sphs

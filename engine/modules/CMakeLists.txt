@@ -11,6 +11,7 @@ add_library(sphs_modules STATIC
   gravity/gravity_layout.cpp
   gravity/gravity_module.cpp
   gravity/fmm_orders.cpp
+  cooling/cooling_module.cpp
   hydro/hydro_module.cpp)
 target_link_libraries(sphs_modules PUBLIC sphs_timeline sphs_space sphs_tasks sphs_physics)
 

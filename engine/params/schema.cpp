@@ -30,6 +30,11 @@ std::vector<SectionSpec> builtin_sections() {
        "A comoving run in an expanding background (SWIFT's keys): the time line runs in ln a "
        "from a_begin to a_end; a run is comoving exactly when this section is present",
        true},
+      {"Cooling",
+       "Radiative cooling of the gas (docs/cooling.md): constant Lambda / n_H^2 or primordial "
+       "H/He in collisional ionisation equilibrium, integrated exactly over each step; a run "
+       "cools exactly when this section is present with a model other than none",
+       true},
       {"Snapshots", "HDF5 snapshots with an XDMF sidecar", false},
       {"Statistics", "Global conservation diagnostics written to a text file", false},
       {"Scheduler", "Threads, cell splitting, task profiling", false},

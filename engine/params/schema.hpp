@@ -158,6 +158,7 @@ std::vector<SectionSpec> builtin_sections();
 std::vector<ParameterSpec> builtin_parameters();
 std::vector<ParameterSpec> gravity_parameters();    // schema_gravity.cpp
 std::vector<ParameterSpec> cosmology_parameters();  // schema_cosmology.cpp
+std::vector<ParameterSpec> cooling_parameters();    // schema_cooling.cpp
 std::vector<ParameterCheck> builtin_checks();
 
 }  // namespace sphs

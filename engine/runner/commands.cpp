@@ -389,7 +389,8 @@ int command_run(const Parameters& params, const RunOptions& options) {
   };
 
   const double stats_dt = settings.statistics.delta_time;
-  StatisticsFile stats(stats_name, units, restarting, s.settings.cosmology.comoving());
+  StatisticsFile stats(stats_name, units, restarting, s.settings.cosmology.comoving(),
+                       s.settings.cooling.enabled());
   // The statistics times: time_begin + k delta_time, or in a comoving run the times of
   // a_first delta_time^k (SWIFT's meaning).
   const cosmology::Cosmology* comoving = s.settings.cosmology.model.get();

@@ -208,6 +208,37 @@ GravitySettings read_gravity(const Parameters& p, const UnitSystem& units) {
   return g;
 }
 
+// Radiative cooling (docs/cooling.md): the model in cgs and the run's units in cgs.
+CoolingSettings read_cooling(const Parameters& p, const UnitSystem& units) {
+  const char* C = "Cooling";
+  CoolingSettings c;
+  cooling::CoolingParameters& m = c.physics;
+  const std::string model = p.get_string(C, "model");
+  m.model = model == "constant_lambda"  ? cooling::Model::constant_lambda
+            : model == "primordial_cie" ? cooling::Model::primordial_cie
+                                        : cooling::Model::none;
+  if (m.model == cooling::Model::none) return c;
+  if (p.has_section("Cosmology"))
+    throw InputError(p.message(C, "model",
+                               "cooling in a comoving run (section Cosmology) is not supported "
+                               "yet: comoving runs are dark matter only"));
+  if (p.get_string("EoS", "type") != "ideal_gas")
+    throw InputError(p.message(C, "model", "cooling needs EoS:type ideal_gas"));
+  m.hydrogen_mass_fraction = p.get_double(C, "H_mass_fraction");
+  m.minimum_temperature = p.get_double(C, "minimum_temperature");
+  m.lambda_nH2 = p.get_double(C, "lambda_nH2_cgs");
+  if (m.model == cooling::Model::constant_lambda && !p.is_set(C, "lambda_nH2_cgs"))
+    throw InputError(p.message(C, "model", "constant_lambda needs Cooling:lambda_nH2_cgs"));
+  m.gamma = p.get_double("EoS", "gamma");
+  m.constants = {cgs::boltzmann_k,    cgs::proton_mass,           cgs::electron_mass,
+                 cgs::speed_of_light, cgs::thomson_cross_section, cgs::stefan_boltzmann};
+  c.cooling_tstep_mult = p.get_double(C, "cooling_tstep_mult");
+  c.density_in_cgs = units.density();
+  c.specific_energy_in_cgs = units.specific_energy();
+  c.time_in_cgs = units.time();
+  return c;
+}
+
 // The background of a comoving run and its time integrals (the hydro kick's for the
 // run's gamma); one line naming the key for parameters that describe no usable universe.
 CosmologySettings read_cosmology(const Parameters& p, const UnitSystem& units, double gamma) {
@@ -280,6 +311,7 @@ RunSettings read_run_settings(const Parameters& p, const RunOptions& o) {
   s.neighbours.resolution_eta = p.get_double("SPH", "resolution_eta");
   s.engine = read_engine(p, o);
   if (p.has_section("Gravity")) s.engine.gravity = read_gravity(p, s.units);
+  if (p.has_section("Cooling")) s.engine.cooling = read_cooling(p, s.units);
   if (p.has_section("Cosmology")) {
     if (s.scheme.eos.kind == EquationOfState::Kind::isothermal)
       throw InputError(

@@ -460,10 +460,12 @@ def read_species(path, group="PartType1"):
 
 
 def read_statistics(path="statistics.txt"):
-    """statistics.txt (engine/log/statistics.cpp) as a dict of columns: time, E_kin,
-    E_int, E_pot, E_tot, p_x, p_y, p_z, L_x, L_y, L_z, mass."""
-    names = ("time", "E_kin", "E_int", "E_pot", "E_tot", "p_x", "p_y", "p_z",
-             "L_x", "L_y", "L_z", "mass")
+    """statistics.txt (engine/log/statistics.cpp) as a dict of columns by the names of
+    its third header line: time, E_kin, E_int, E_pot, E_tot, p_x, p_y, p_z, L_x, L_y,
+    L_z, mass, then E_rad with cooling and a, z in comoving runs."""
+    with open(path) as f:
+        header = [next(f) for _ in range(3)]
+    names = header[2].lstrip("#").split()
     table = np.atleast_2d(np.loadtxt(path, comments="#"))
     return {name: table[:, k] for k, name in enumerate(names)}
 

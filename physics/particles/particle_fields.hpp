@@ -110,6 +110,9 @@ enum class Field : unsigned {
   gravity_interactions,  // int64, sources that reached the particle this pass (force checks;
                          //        transient)
 
+  // --- radiative cooling (docs/cooling.md) ---------------------------------------------
+  radiated_energy,  // 1, energy the particle has radiated since the start of the run
+
   count_  // number of fields; keep last
 };
 
@@ -200,6 +203,7 @@ constexpr std::array<FieldInfo, field_count> field_table() {
       {Field::mesh_acceleration, "mesh_acceleration", 3, R, kept},
       {Field::mesh_potential, "mesh_potential", 1, R, kept},
       {Field::gravity_interactions, "gravity_interactions", 1, I, scratch},
+      {Field::radiated_energy, "radiated_energy", 1, R, state},
   }};
 }
 

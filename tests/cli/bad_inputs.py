@@ -296,6 +296,19 @@ CASES = [
     C("params_neighbours_and_eta", params(GOOD_PARAMS + "SPH: {neighbours: 50, resolution_eta: 1.2}\n"), BOTH, ("params.yml:3: SPH:resolution_eta", "not both")),
     C("params_ic_file_missing", params(GOOD_PARAMS.replace("ic.hdf5", "nosuch.hdf5")), BOTH, ("nosuch.hdf5", "cannot open initial conditions file")),
 
+    # --- radiative cooling (section Cooling) ----------------------------------------------------
+    C("valid_cooling_check", params(GOOD_PARAMS + "Cooling: {model: constant_lambda, lambda_nH2_cgs: 1e-22}\n"), CHECK, None, rc=0, stdout="modules: hydro cooling"),
+    C("cooling_negative_lambda", params(GOOD_PARAMS + "Cooling: {model: constant_lambda, lambda_nH2_cgs: -1e-22}\n"), BOTH, "params.yml:3: Cooling:lambda_nH2_cgs: -1e-22 is out of range"),
+    C("cooling_unknown_model", params(GOOD_PARAMS + "Cooling: {model: eagle}\n"), BOTH, "params.yml:3: Cooling:model: 'eagle' is not an allowed value"),
+    C("cooling_negative_minimum_temperature", params(GOOD_PARAMS + "Cooling: {model: primordial_cie, minimum_temperature: -10}\n"), BOTH, "params.yml:3: Cooling:minimum_temperature: -10 is out of range"),
+    C("cooling_without_model", params(GOOD_PARAMS + "Cooling: {H_mass_fraction: 0.7}\n"), BOTH, "missing required parameter Cooling:model"),
+    C("cooling_lambda_missing", params(GOOD_PARAMS + "Cooling: {model: constant_lambda}\n"), BOTH, "params.yml:3: Cooling:model: constant_lambda needs Cooling:lambda_nH2_cgs"),
+    C("cooling_hydrogen_fraction_zero", params(GOOD_PARAMS + "Cooling: {model: primordial_cie, H_mass_fraction: 0}\n"), BOTH, "params.yml:3: Cooling:H_mass_fraction: 0 is out of range"),
+    C("cooling_isothermal_gas", params(GOOD_PARAMS + "EoS: {type: isothermal, isothermal_internal_energy: 1}\nCooling: {model: primordial_cie}\n"), BOTH, "Cooling:model: cooling needs EoS:type ideal_gas"),
+    C("cooling_comoving", params("InitialConditions: {file_name: ic.hdf5, periodic: true}\nCosmology: {h: 0.7, a_begin: 0.1, a_end: 1, Omega_cdm: 0.25, Omega_b: 0.05, Omega_lambda: 0.7}\nCooling: {model: primordial_cie}\n"), BOTH, ("Cooling:model: cooling in a comoving run", "not supported yet")),
+    C("cooling_2d_run", ic(side=8, dim=2, extra="Cooling: {model: primordial_cie}\n"), BOTH, "Cooling: radiative cooling needs a 3D run (this one is 2D"),
+    C("cooling_swift_section", params(GOOD_PARAMS + "LambdaCooling: {lambda_nH2_cgs: 1e-22}\n"), BOTH, "params.yml:3: LambdaCooling: not supported by sphs (its keys are section Cooling's, with Cooling:model: constant_lambda)"),
+
     # --- initial-condition files (ic.hdf5 is a 4x4x4 lattice; index i has id i + 1) -----------
     C("ic_not_hdf5", plus(ic(), lambda run: (run / "ic.hdf5").write_text("x y z\n0 0 0\n")), BOTH, "ic.hdf5: not an HDF5 file"),
     C("ic_truncated", ic_bytes(lambda b: b[:len(b) // 2]), BOTH, ("ic.hdf5: ", "truncated")),

@@ -289,7 +289,7 @@ def test_flags_that_contradict_the_file():
     folder = WORK / "sodShock"
     for flags, message in ((["--self-gravity"], "--self-gravity: "),
                            (["--cosmology"], "has no Cosmology section"),
-                           (["--cooling"], "--cooling: not supported by sphs"),
+                           (["--cooling"], "has no Cooling section with a model"),
                            (["--limiter", "-P", "TimeIntegration:limiter=false"],
                             "--limiter: contradicts")):
         p = subprocess.run([SPHS, *flags, "sodShock.yml"], cwd=folder, capture_output=True,

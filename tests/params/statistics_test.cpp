@@ -5,6 +5,8 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "log/step_log.hpp"
 #include "yaml_files.hpp"
@@ -87,6 +89,45 @@ TEST(Statistics, FileHasHeaderAndOneFlushedLinePerWrite) {
   EXPECT_EQ(header, 4);  // appending did not repeat the header
   EXPECT_EQ(data, 3);
   EXPECT_EQ(last_time, 1.0);
+}
+
+// Cooling: the radiated energies of the particles are summed into E_rad, a column after
+// the mass and before the comoving a and z.
+TEST(Statistics, RadiatedEnergyColumn) {
+  ParticleData gas = two_particles();
+  gas.activate(FieldSet{Field::radiated_energy});
+  gas.at(Field::radiated_energy, 0) = 0.25, gas.at(Field::radiated_energy, 1) = 1.5;
+  const double u[2] = {0.5, 2.0};
+  const GlobalStatistics s = compute_statistics(gas, {0, 0, 0}, u);
+  EXPECT_DOUBLE_EQ(s.radiated_energy, 1.75);
+  EXPECT_DOUBLE_EQ(s.total_energy, 5.5 + 4.5);  // E_tot stays kinetic + internal + potential
+  TempFolder folder;
+  const auto file = folder.path() / "statistics.txt";
+  {
+    StatisticsFile stats(file, UnitSystem{}, false, /*comoving=*/true, /*radiated=*/true);
+    stats.write(0.0, s, 0.5);
+  }
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u);
+  std::istringstream names(lines[2].substr(1)), row(lines[4]);
+  std::vector<std::string> n, w;
+  for (std::string x; names >> x;) n.push_back(x);
+  for (std::size_t a = lines[3].find('['); a != std::string::npos; a = lines[3].find('[', a + 1))
+    w.push_back(lines[3].substr(a, lines[3].find(']', a) - a + 1));  // "[M L^2 T^-2]"
+  std::vector<double> v;
+  for (double x; row >> x;) v.push_back(x);
+  ASSERT_EQ(n.size(), 15u);
+  EXPECT_EQ(n[11], "mass");
+  EXPECT_EQ(n[12], "E_rad");
+  EXPECT_EQ(n[13], "a");
+  EXPECT_EQ(w.size(), 15u);
+  EXPECT_EQ(w[12], "[M L^2 T^-2]");
+  ASSERT_EQ(v.size(), 15u);
+  EXPECT_DOUBLE_EQ(v[12], 1.75);
+  EXPECT_DOUBLE_EQ(v[13], 0.5);
+  EXPECT_DOUBLE_EQ(v[14], 1.0);  // z = 1/a - 1
 }
 
 TEST(StepLog, LinesAndProgressBar) {

@@ -29,7 +29,10 @@ TEST(SwiftNames, KeysOfPhysicsSphsLacksAreRefusedPlainly) {
            Case{"EoS: {planetary_use_Til_iron: 1}",
                 "EoS:planetary_use_Til_iron: not supported by sphs"},
            Case{"Stars: {birth_time: 0}", "params.yml:3: Stars: not supported by sphs"},
-           Case{"EAGLECooling: {dir_name: x}", "EAGLECooling: not supported by sphs (no cooling)"},
+           Case{"EAGLECooling: {dir_name: x}",
+                "EAGLECooling: not supported by sphs (no metal cooling tables"},
+           Case{"LambdaCooling: {lambda_nH2_cgs: 1e-22}",
+                "LambdaCooling: not supported by sphs (its keys are section Cooling's"},
        }) {
     const std::string e = error_with(c.line);
     EXPECT_NE(e.find(c.expected), std::string::npos) << e;

@@ -43,11 +43,15 @@ TEST(ParameterValues, EveryDefaultSatisfiesItsOwnRange) {
       std::vector<std::string> overrides{spec->section + ":" + spec->key + "=" +
                                          spec->default_text()};
       // A key of an optional section switches it on: give its required reals (the
-      // Gravity softenings) a value in range.
+      // Gravity softenings) a value in range, its required choices (Cooling:model) the
+      // first allowed value.
       if (section.optional && section.name != "Scene")
-        for (const ParameterSpec* other : Schema::instance().keys(section.name))
+        for (const ParameterSpec* other : Schema::instance().keys(section.name)) {
           if (other->required && other->type == ParameterType::real)
             overrides.push_back(section.name + ":" + other->key + "=1");
+          if (other->required && other->type == ParameterType::string && !other->allowed.empty())
+            overrides.push_back(section.name + ":" + other->key + "=" + other->allowed.front());
+        }
       const std::string e = load_error(minimal_yaml, overrides);
       EXPECT_EQ(e, "") << spec->section << ":" << spec->key;
     }

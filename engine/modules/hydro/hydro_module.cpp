@@ -93,6 +93,7 @@ void HydroModuleBase::build() {
     ct.ghost = g.add_task(first_type_ + ghost, 0, ci, -1, n, payload);
     if (grad) ct.extra_ghost = g.add_task(first_type_ + extra_ghost, 0, ci, -1, n, payload);
     ct.end_force = g.add_task(first_type_ + end_force, 0, ci, -1, n, payload);
+    core_.anchors[t].end_force = ct.end_force;
   }
   hub_ = g.add_task(first_type_ + implicit, 0, -1, -1, 0.0, 0);
   const std::vector<CellAnchors>& anchors = core_.anchors;

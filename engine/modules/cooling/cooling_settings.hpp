@@ -1,0 +1,24 @@
+// The settings of radiative cooling (section Cooling; docs/cooling.md). A run cools
+// exactly when its parameter file has the section with a model other than none.
+#pragma once
+
+#include "cooling/cooling_model.hpp"
+
+namespace sphs {
+
+struct CoolingSettings {
+  // The model and its parameters in cgs (physics/cooling/cooling_model.hpp); model
+  // none: no cooling module.
+  cooling::CoolingParameters physics;
+  // Internal units in cgs: density, specific energy and time.
+  double density_in_cgs = 1.0;
+  double specific_energy_in_cgs = 1.0;
+  double time_in_cgs = 1.0;
+  // dt <= cooling_tstep_mult u / |du/dt| (SWIFT's LambdaCooling:cooling_tstep_mult);
+  // 0: no limit (SWIFT's default).
+  double cooling_tstep_mult = 0.0;
+
+  bool enabled() const { return physics.model != cooling::Model::none; }
+};
+
+}  // namespace sphs

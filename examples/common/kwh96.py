@@ -1,0 +1,107 @@
+"""Primordial H/He gas in collisional ionisation equilibrium after Katz, Weinberg &
+Hernquist (1996, ApJS 105, 19; KWH96), in numpy, written separately from the C++ of
+physics/cooling (docs/cooling.md): the Table 2 rates, equations 33-38 for the abundances
+without a UV background, the Table 1 cooling rates, Compton cooling off the CMB from the
+physical constants; and the isochoric cooling of such a gas, du/dt = -Lambda n_H^2 / rho,
+solved with scipy. cgs throughout. Used by examples/cooling_box/plot.py and, as the
+independent evaluation, by tests/cooling/kwh96_reference.py.
+"""
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+# CODATA 2018 (cgs)
+K_B = 1.380649e-16
+M_P = 1.67262192369e-24
+M_E = 9.1093837015e-28
+C_LIGHT = 2.99792458e10
+SIGMA_T = 6.6524587321e-25
+SIGMA_SB = 5.670374419e-5
+T0_CMB = 2.7255  # K (Fixsen 2009)
+
+
+def evaluate(T, X=0.76, n_H=1.0, z=0.0, gamma=5.0 / 3.0):
+    """Abundances per n_H, u [erg/g] and Lambda / n_H^2 by process [erg cm^3 s^-1] at the
+    temperatures T (array) of a gas of hydrogen mass fraction X and density n_H [cm^-3]
+    at redshift z (z = 0: no Compton cooling, a run that is not comoving)."""
+    T = np.asarray(T, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
+        T3, T5, T6 = T / 1e3, T / 1e5, T / 1e6
+        cen = 1.0 / (1.0 + np.sqrt(T5))
+        # Table 2 [cm^3 s^-1]
+        a_Hp = 8.40e-11 / np.sqrt(T) * T3 ** -0.2 / (1.0 + T6 ** 0.7)
+        a_Hep = 1.50e-10 * T ** -0.6353
+        a_d = 1.9e-3 * T ** -1.5 * np.exp(-470000.0 / T) * (1.0 + 0.3 * np.exp(-94000.0 / T))
+        a_Hepp = 3.36e-10 / np.sqrt(T) * T3 ** -0.2 / (1.0 + T6 ** 0.7)
+        g_H0 = 5.85e-11 * np.sqrt(T) * np.exp(-157809.1 / T) * cen
+        g_He0 = 2.38e-11 * np.sqrt(T) * np.exp(-285335.4 / T) * cen
+        g_Hep = 5.68e-12 * np.sqrt(T) * np.exp(-631515.0 / T) * cen
+        # eqs. 33-38 with Gamma_gamma = 0, per n_H; y = Y / (4 - 4Y)
+        y = (1.0 - X) / (4.0 * X)
+        H0 = a_Hp / (a_Hp + g_H0)
+        Hp = 1.0 - H0
+        Hep = y / (1.0 + (a_Hep + a_d) / g_He0 + g_Hep / a_Hepp)
+        He0 = Hep * (a_Hep + a_d) / g_He0
+        Hepp = Hep * g_Hep / a_Hepp
+        cold = g_He0 == 0.0  # eq. 36 divides by the ionisation rate: all He neutral
+        He0 = np.where(cold, y, He0)
+        Hep, Hepp = np.where(cold, 0.0, Hep), np.where(cold, 0.0, Hepp)
+        ne = Hp + Hep + 2.0 * Hepp
+        # Table 1 [erg cm^3 s^-1] per n_H^2; the He(2^3S) terms n_e^2 n_He+ = n_H^3 (...)
+        exc = (7.50e-19 * cen * np.exp(-118348.0 / T) * ne * H0
+               + 9.10e-27 * T ** -0.1687 * cen * np.exp(-13179.0 / T) * ne ** 2 * Hep * n_H
+               + 5.54e-17 * T ** -0.397 * cen * np.exp(-473638.0 / T) * ne * Hep)
+        ion = (1.27e-21 * np.sqrt(T) * cen * np.exp(-157809.1 / T) * ne * H0
+               + 9.38e-22 * np.sqrt(T) * cen * np.exp(-285335.4 / T) * ne * He0
+               + 4.95e-22 * np.sqrt(T) * cen * np.exp(-631515.0 / T) * ne * Hep
+               + 5.01e-27 * T ** -0.1687 * cen * np.exp(-55338.0 / T) * ne ** 2 * Hep * n_H)
+        dielectronic = (1.24e-13 * T ** -1.5 * np.exp(-470000.0 / T)
+                        * (1.0 + 0.3 * np.exp(-94000.0 / T)))
+        rec = (8.70e-27 * np.sqrt(T) * T3 ** -0.2 / (1.0 + T6 ** 0.7) * ne * Hp
+               + (1.55e-26 * T ** 0.3647 + dielectronic) * ne * Hep
+               + 3.48e-26 * np.sqrt(T) * T3 ** -0.2 / (1.0 + T6 ** 0.7) * ne * Hepp)
+        gaunt = 1.1 + 0.34 * np.exp(-(5.5 - np.log10(T)) ** 2 / 3.0)
+        ff = 1.42e-27 * gaunt * np.sqrt(T) * ne * (Hp + Hep + 4.0 * Hepp)
+        compton = np.zeros_like(T)
+        if z > 0.0:
+            T_cmb = T0_CMB * (1.0 + z)
+            a_rad = 4.0 * SIGMA_SB / C_LIGHT
+            compton = (4.0 * SIGMA_T * a_rad * K_B * T_cmb ** 4 / (M_E * C_LIGHT)
+                       * ne * (T - T_cmb) / n_H)
+        mu = 1.0 / (X * (1.0 + y + ne))
+        u = K_B * T / ((gamma - 1.0) * mu * M_P)
+    return dict(H0=H0, H_plus=Hp, He0=He0, He_plus=Hep, He_plus_plus=Hepp, electrons=ne, u=u,
+                excitation=exc, ionisation=ion, recombination=rec, free_free=ff, compton=compton,
+                total=exc + ion + rec + ff + compton, ionisation_H0=g_H0, recombination_H_plus=a_Hp)
+
+
+def internal_energy(T, X=0.76, gamma=5.0 / 3.0):
+    return float(evaluate(np.array([T]), X, gamma=gamma)["u"][0])
+
+
+def temperature(u, X=0.76, gamma=5.0 / 3.0):
+    """The T [K] of specific energy u [erg/g] (u(T) increases with T)."""
+    return float(np.exp(brentq(lambda lT: internal_energy(np.exp(lT), X, gamma) - u,
+                               np.log(1.0), np.log(1e11), xtol=1e-14, rtol=1e-14)))
+
+
+def isochoric_cooling(T0, n_H, times, T_min, X=0.76, gamma=5.0 / 3.0):
+    """T(t) [K] at `times` [s] of a gas at fixed n_H [cm^-3] cooling from T0 [K] by
+    du/dt = -Lambda n_H^2 / rho, never below T_min; LSODA to 1e-9 relative."""
+    rho = n_H * M_P / X
+    u_min = internal_energy(T_min, X, gamma)
+
+    def rate(_, s):  # in s = ln u: d ln u / dt = -Lambda n_H^2 / (rho u)
+        u = np.exp(s[0])
+        if u <= u_min:
+            return [0.0]
+        L = evaluate(np.array([temperature(u, X, gamma)]), X, n_H, 0.0, gamma)["total"][0]
+        return [-L * n_H * n_H / (rho * u)]
+
+    floor = lambda _, s: s[0] - np.log(u_min)  # noqa: E731 (an event of solve_ivp)
+    floor.terminal = True
+    sol = solve_ivp(rate, (0.0, times[-1]), [np.log(internal_energy(T0, X, gamma))],
+                    method="LSODA", rtol=1e-9, atol=1e-12, dense_output=True, events=floor)
+    u = np.exp(sol.sol(np.minimum(times, sol.t[-1]))[0])
+    u[times >= sol.t[-1]] = u[-1] if sol.status == 0 else u_min
+    return np.array([temperature(x, X, gamma) for x in np.maximum(u, u_min)])
