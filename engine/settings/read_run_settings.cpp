@@ -218,10 +218,6 @@ CoolingSettings read_cooling(const Parameters& p, const UnitSystem& units) {
             : model == "primordial_cie" ? cooling::Model::primordial_cie
                                         : cooling::Model::none;
   if (m.model == cooling::Model::none) return c;
-  if (p.has_section("Cosmology"))
-    throw InputError(p.message(C, "model",
-                               "cooling in a comoving run (section Cosmology) is not supported "
-                               "yet: comoving runs are dark matter only"));
   if (p.get_string("EoS", "type") != "ideal_gas")
     throw InputError(p.message(C, "model", "cooling needs EoS:type ideal_gas"));
   m.hydrogen_mass_fraction = p.get_double(C, "H_mass_fraction");
@@ -236,6 +232,7 @@ CoolingSettings read_cooling(const Parameters& p, const UnitSystem& units) {
   c.density_in_cgs = units.density();
   c.specific_energy_in_cgs = units.specific_energy();
   c.time_in_cgs = units.time();
+  c.entropy_in_cgs = units.entropy(m.gamma);
   return c;
 }
 

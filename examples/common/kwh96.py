@@ -87,21 +87,25 @@ def temperature(u, X=0.76, gamma=5.0 / 3.0):
 
 def isochoric_cooling(T0, n_H, times, T_min, X=0.76, gamma=5.0 / 3.0):
     """T(t) [K] at `times` [s] of a gas at fixed n_H [cm^-3] cooling from T0 [K] by
-    du/dt = -Lambda n_H^2 / rho, never below T_min; LSODA to 1e-9 relative."""
+    du/dt = -Lambda n_H^2 / rho, never below T_min: integrated in ln T,
+    d ln T / dt = -Lambda n_H^2 / (rho T du/dT) (du/dT by central differences), with
+    LSODA to 1e-9 relative."""
     rho = n_H * M_P / X
-    u_min = internal_energy(T_min, X, gamma)
+    times = np.asarray(times, dtype=float)
 
-    def rate(_, s):  # in s = ln u: d ln u / dt = -Lambda n_H^2 / (rho u)
-        u = np.exp(s[0])
-        if u <= u_min:
+    def rate(_, s):
+        T = np.exp(s[0])
+        if T <= T_min:
             return [0.0]
-        L = evaluate(np.array([temperature(u, X, gamma)]), X, n_H, 0.0, gamma)["total"][0]
-        return [-L * n_H * n_H / (rho * u)]
+        e = evaluate(np.array([T, T * (1 + 1e-6), T * (1 - 1e-6)]), X, n_H, 0.0, gamma)
+        du_dT = (e["u"][1] - e["u"][2]) / (2e-6 * T)
+        return [-e["total"][0] * n_H * n_H / (rho * T * du_dT)]
 
-    floor = lambda _, s: s[0] - np.log(u_min)  # noqa: E731 (an event of solve_ivp)
+    floor = lambda _, s: s[0] - np.log(T_min)  # noqa: E731 (an event of solve_ivp)
     floor.terminal = True
-    sol = solve_ivp(rate, (0.0, times[-1]), [np.log(internal_energy(T0, X, gamma))],
-                    method="LSODA", rtol=1e-9, atol=1e-12, dense_output=True, events=floor)
-    u = np.exp(sol.sol(np.minimum(times, sol.t[-1]))[0])
-    u[times >= sol.t[-1]] = u[-1] if sol.status == 0 else u_min
-    return np.array([temperature(x, X, gamma) for x in np.maximum(u, u_min)])
+    sol = solve_ivp(rate, (0.0, times.max()), [np.log(T0)], method="LSODA", rtol=1e-9,
+                    atol=1e-12, dense_output=True, events=floor if T_min > 0 else None)
+    T = np.exp(sol.sol(np.minimum(times, sol.t[-1]))[0])
+    if sol.status == 1:  # reached the floor: it stays there
+        T[times >= sol.t[-1]] = T_min
+    return T

@@ -57,9 +57,11 @@ def lambda_temperature(u):
                     np.where(T_over_mu * mu_n < 1e4, T_over_mu * mu_n, 1e4))
 
 
+dense = np.linspace(0.0, t[-1], 600)
 if model == "primordial_cie":
     T_run = np.array([kwh96.temperature(x, X, gamma) for x in u])
-    T_exact = kwh96.isochoric_cooling(T_run[0], n_H, t, T_min, X, gamma)
+    both = kwh96.isochoric_cooling(T_run[0], n_H, np.concatenate([t, dense]), T_min, X, gamma)
+    T_exact, curve = both[: len(t)], both[len(t):]
     label = "primordial gas (KWH96)"
 elif model == "constant_lambda":
     lam = float(par["Cooling:lambda_nH2_cgs"])
@@ -67,6 +69,7 @@ elif model == "constant_lambda":
     u_min = kwh96.K_B * T_min / ((gamma - 1.0) * mu_floor * kwh96.M_P)
     T_run = lambda_temperature(u)
     T_exact = lambda_temperature(np.maximum(u[0] - lam * n_H**2 / rho * t, u_min))
+    curve = lambda_temperature(np.maximum(u[0] - lam * n_H**2 / rho * dense, u_min))
     label = f"constant Lambda / n_H^2 = {lam:g}"
 else:
     sys.exit(f"plot.py: Cooling:model is {model}: nothing cools")
@@ -82,11 +85,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True,
                                   gridspec_kw={"height_ratios": [3, 1]})
-dense = np.linspace(0.0, t[-1], 600)
-if model == "primordial_cie":
-    curve = kwh96.isochoric_cooling(T_run[0], n_H, dense, T_min, X, gamma)
-else:
-    curve = lambda_temperature(np.maximum(u[0] - lam * n_H**2 / rho * dense, u_min))
 top.plot(dense / MYR, curve, "k-", lw=1,
          label="exact (isochoric ODE)" if model == "primordial_cie" else "exact (closed form)")
 top.plot(t / MYR, T_run, "o", ms=3, mfc="none", color="C0", label="sphs, end of each step")

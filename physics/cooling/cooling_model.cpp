@@ -36,8 +36,11 @@ CoolingModel::CoolingModel(const CoolingParameters& parameters)
       gas_{parameters.hydrogen_mass_fraction, parameters.gamma, parameters.constants} {
   if (!(p_.constants.boltzmann_k > 0.0 && p_.constants.proton_mass > 0.0))
     throw std::invalid_argument("CoolingModel: the cgs constants are not set");
-  if (p_.model == Model::primordial_cie)
+  if (p_.model == Model::primordial_cie) {
     curve_ = primordial_cooling_curve(gas_, 0.0, p_.cmb_temperature_today);
+    for (double T : curve_->temperatures())
+      node_electrons_.push_back(ionisation_equilibrium(T, gas_.helium_ratio()).electrons);
+  }
   const double T_min = p_.minimum_temperature;
   u_floor_ = T_min > 0.0 ? internal_energy(T_min) : 0.0;
 }
@@ -47,10 +50,8 @@ void CoolingModel::set_redshift(double z) {
   const double T_cmb = p_.cmb_temperature_today * (1.0 + z);
   const double C = compton_coefficient(T_cmb, p_.constants);
   std::vector<double> compton(curve_->size());
-  for (std::size_t k = 0; k < compton.size(); ++k) {
-    const double T = curve_->temperatures()[k];
-    compton[k] = C * ionisation_equilibrium(T, gas_.helium_ratio()).electrons * (T - T_cmb);
-  }
+  for (std::size_t k = 0; k < compton.size(); ++k)
+    compton[k] = C * node_electrons_[k] * (curve_->temperatures()[k] - T_cmb);
   curve_->set_compton(compton);
 }
 

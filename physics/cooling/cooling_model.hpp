@@ -10,6 +10,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "cooling/cooling_curve.hpp"
 #include "cooling/cooling_function.hpp"
@@ -34,7 +35,8 @@ class CoolingModel {
   explicit CoolingModel(const CoolingParameters& parameters);
 
   const CoolingParameters& parameters() const { return p_; }
-  // Compton cooling off the CMB at redshift z (primordial_cie): T_CMB = T_0 (1 + z).
+  // Compton cooling off the CMB at redshift z (primordial_cie): T_CMB = T_0 (1 + z). Not
+  // thread-safe with the other calls; O(nodes) multiplications.
   void set_redshift(double z);
 
   // n_H = X rho / m_p [cm^-3] of the mass density rho [g cm^-3].
@@ -65,6 +67,7 @@ class CoolingModel {
   PrimordialGas gas_;
   double u_floor_ = 0.0;
   std::optional<CoolingCurve> curve_;
+  std::vector<double> node_electrons_;  // n_e / n_H at the curve's nodes (Compton cooling)
 };
 
 // The cooling curve of primordial gas in collisional ionisation equilibrium between

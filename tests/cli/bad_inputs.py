@@ -305,7 +305,6 @@ CASES = [
     C("cooling_lambda_missing", params(GOOD_PARAMS + "Cooling: {model: constant_lambda}\n"), BOTH, "params.yml:3: Cooling:model: constant_lambda needs Cooling:lambda_nH2_cgs"),
     C("cooling_hydrogen_fraction_zero", params(GOOD_PARAMS + "Cooling: {model: primordial_cie, H_mass_fraction: 0}\n"), BOTH, "params.yml:3: Cooling:H_mass_fraction: 0 is out of range"),
     C("cooling_isothermal_gas", params(GOOD_PARAMS + "EoS: {type: isothermal, isothermal_internal_energy: 1}\nCooling: {model: primordial_cie}\n"), BOTH, "Cooling:model: cooling needs EoS:type ideal_gas"),
-    C("cooling_comoving", params("InitialConditions: {file_name: ic.hdf5, periodic: true}\nCosmology: {h: 0.7, a_begin: 0.1, a_end: 1, Omega_cdm: 0.25, Omega_b: 0.05, Omega_lambda: 0.7}\nCooling: {model: primordial_cie}\n"), BOTH, ("Cooling:model: cooling in a comoving run", "not supported yet")),
     C("cooling_2d_run", ic(side=8, dim=2, extra="Cooling: {model: primordial_cie}\n"), BOTH, "Cooling: radiative cooling needs a 3D run (this one is 2D"),
     C("cooling_swift_section", params(GOOD_PARAMS + "LambdaCooling: {lambda_nH2_cgs: 1e-22}\n"), BOTH, "params.yml:3: LambdaCooling: not supported by sphs (its keys are section Cooling's, with Cooling:model: constant_lambda)"),
 

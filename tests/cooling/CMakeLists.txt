@@ -17,7 +17,7 @@ set_tests_properties(cooling.kwh96_reference PROPERTIES LABELS cooling TIMEOUT 6
 # Runs through the real `sphs`: the plan, the closed form of constant Lambda in a uniform
 # box, energy conservation in a radiative blast, threads and restarts bitwise, the
 # cooling_box example against the ODE solution.
-foreach(_case plan closed_form energy threads restart example)
+foreach(_case plan closed_form energy threads restart comoving example)
   add_test(NAME cooling.${_case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cooling_runs.py $<TARGET_FILE:sphs>
                    ${CMAKE_CURRENT_BINARY_DIR}/scratch ${_case})

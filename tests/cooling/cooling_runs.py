@@ -15,9 +15,11 @@ units of a galaxy (kpc, Msun, km/s) at n_H ~ 0.1 cm^-3. Cases:
                 statistics.txt bitwise identical;
   restart       the blast stopped at a checkpoint with particles on several time bins and
                 continued on 2 threads: bitwise the uninterrupted run;
+  comoving      a uniform comoving gas with constant Lambda against its exact entropy and
+                radiated energy (1e-6; second order in a step's ln a);
   example       examples/cooling_box (primordial gas from 1e7 K, steps up to many cooling
                 times): its plot.py --check, T within 1e-3 of the ODE solution from the
-                KWH96 rates in numpy (6e-6 measured).
+                KWH96 rates in numpy (2e-6 measured).
 usage: cooling_runs.py SPHS SCRATCH CASE     (CASE: one of CASES below, or "all")
 """
 import re
@@ -214,6 +216,58 @@ def case_restart(binary, scratch, k=9):
     return f"{total} steps, checkpoint at step {k}, {n} snapshots and statistics bitwise"
 
 
+def case_comoving(binary, scratch):
+    """A uniform gas at rest in comoving coordinates (Einstein-de Sitter, h = 1, no gravity)
+    from a = 0.5 to 1 with constant Lambda: the physical density is rho'/a^3, so at
+    gamma = 5/3 the entropy loses dA/dt = -(2/3) Lambda X^2 rho'^(1/3) / (m_p^2 a), i.e.
+    A = A0 - (2/3) Lambda X^2 rho'^(1/3) / m_p^2 * 2 (a^1/2 - a0^1/2) / H0, while the
+    adiabatic expansion takes u = 1.5 A rho'^(2/3) / a^2; E_rad = M Lambda X^2 rho' / m_p^2
+    (2/3) (a0^-3/2 - a^-3/2) / H0 (physical). Statistics every step (the step ends, where
+    every particle has been cooled). The update takes rho' / a^3 with a at the middle of
+    the step's ln a: second order in the step (dt_max 2e-3 in ln a; measured 8e-8 on A, and
+    the radiated energy is exact there for this background, 4e-14); bounds 1e-6."""
+    X, lam, H0 = 0.76, 1e-23, 100.0 * 1e5 / 3.0856775814913673e24  # s^-1
+    mpc, msun10 = 3.0856775814913673e24, 1.98841e43
+    text = f"""InternalUnitSystem: {{UnitMass_in_cgs: {msun10!r}, UnitLength_in_cgs: {mpc!r}, UnitVelocity_in_cgs: 1e5, UnitCurrent_in_cgs: 1, UnitTemp_in_cgs: 1}}
+Cosmology: {{h: 1.0, a_begin: 0.5, a_end: 1.0, Omega_cdm: 0.0, Omega_b: 1.0, Omega_lambda: 0.0}}
+Scene: {{name: uniform_box, dimension: 3, particles_per_side: 8, box_size: 64.0, density: 27.7536627, pressure: 3.7e4}}
+SPH: {{scheme: classic, kernel: cubic}}
+EoS: {{gamma: 1.6666666666666667}}
+TimeIntegration: {{dt_max: 0.002}}
+Cooling: {{model: constant_lambda, lambda_nH2_cgs: {lam}, minimum_temperature: 0}}
+Snapshots: {{basename: box, subdir: output, scale_factor_first: 0.5, delta_time: 2.0}}
+Statistics: {{delta_time: 0, file_name: statistics.txt}}
+"""
+    folder = fresh(scratch, "comoving", text)
+    sphs(binary, folder, "--threads", "2")
+    s = statistics(folder)
+    a = s["a"]
+    with h5py.File(folder / "output/box_0000.hdf5", "r") as f:
+        rho_c = float(f["PartType0/Density"][0]) * msun10 / mpc**3  # comoving rho', cgs
+    u_c = s["E_int"] / s["mass"] * 1e10  # u' = a^2 u [erg/g]
+    A = u_c / (1.5 * rho_c ** (2.0 / 3.0))
+    k = (2.0 / 3.0) * lam * X**2 * rho_c ** (1.0 / 3.0) / M_P**2
+    A_exact = A[0] - k * 2.0 * (np.sqrt(a) - np.sqrt(a[0])) / H0
+    err = np.abs(A / A_exact - 1).max()
+    lost = 1 - A[-1] / A[0]
+    check(0.2 < lost < 0.8, f"the entropy lost {lost:.2f} of itself")
+    check(err < 1e-6, f"A against the exact solution within {err:.2e} (1e-6)")
+    E_exact = (s["mass"] * msun10 * lam * X**2 * rho_c / M_P**2 * (2.0 / 3.0)
+               * (a[0] ** -1.5 - a ** -1.5) / H0) / (msun10 * 1e10)
+    e_rad = np.abs(s["E_rad"][1:] / E_exact[1:] - 1).max()
+    check(e_rad < 1e-6, f"E_rad against the exact radiated energy within {e_rad:.2e} (1e-6)")
+    # The primordial model there (Compton cooling at the pass's redshift, comparable to
+    # free-free at n_H ~ 1e-4 cm^-3): it runs and radiates.
+    primordial = fresh(scratch, "primordial", text.replace(
+        f"model: constant_lambda, lambda_nH2_cgs: {lam}", "model: primordial_cie"))
+    sphs(binary, primordial, "--threads", "2")
+    p = statistics(primordial)
+    check(np.all(np.isfinite(p["E_int"])) and p["E_rad"][-1] > 0, "primordial: no radiation")
+    return (f"a 0.5 to 1, {100 * lost:.0f}% of the entropy radiated: A within {err:.1e}, "
+            f"E_rad within {e_rad:.1e} of the exact solution; primordial radiates "
+            f"{p['E_rad'][-1] * p['a'][0] ** 2 / p['E_int'][0]:.2g} of its physical E_int(0)")
+
+
 def case_example(binary, scratch):
     example = Path(__file__).resolve().parents[2] / "examples" / "cooling_box"
     folder = fresh(scratch, "cooling_box", (example / "params.yml").read_text())
@@ -225,7 +279,8 @@ def case_example(binary, scratch):
 
 
 CASES = {"plan": case_plan, "closed_form": case_closed_form, "energy": case_energy,
-         "threads": case_threads, "restart": case_restart, "example": case_example}
+         "threads": case_threads, "restart": case_restart, "comoving": case_comoving,
+         "example": case_example}
 
 
 def run(binary, scratch, name):

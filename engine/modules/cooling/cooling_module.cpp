@@ -17,8 +17,6 @@ CoolingModule::CoolingModule(EngineCore& core)
     throw InputError("Cooling: radiative cooling needs a 3D run (this one is " +
                      std::to_string(core.box.dimension) +
                      "D: its densities are not mass per volume)");
-  if (core.time_line.comoving())
-    throw InputError("Cooling: cooling in a comoving run is not supported yet");
 }
 
 void CoolingModule::add_fields(std::array<FieldSet, species_count>& fields) const {
@@ -51,9 +49,16 @@ void CoolingModule::build() {
   }
 }
 
+// Comoving runs: the scale factor of the pass (the steps' end) and the redshift of its
+// Compton cooling, set before any task reads the model.
 void CoolingModule::prepare_pass(PassState& pass) {
   cooling_pass_ = pass.kicks_close();
   if (!cooling_pass_) return;
+  const double a = core_.time_line.scale_factor(pass.now);
+  if (core_.time_line.comoving() && a != model_scale_factor_) {
+    model_.set_redshift(1.0 / a - 1.0);
+    model_scale_factor_ = a;
+  }
   const ParticleData& gas = core_.gas();
   saved_entropy_.resize(gas.size());
   saved_radiated_.resize(gas.size());
@@ -91,27 +96,33 @@ void CoolingModule::run_task(const Task& task, int) {
   cool_cell(static_cast<std::size_t>(task.payload));
 }
 
-// The particles whose step ends now: cooled over [ti_begin, now] at fixed density.
+// The particles whose step ends now: cooled over [ti_begin, now] at fixed density. Comoving
+// runs (docs/cosmology.md "Comoving hydrodynamics"): the physical density rho' / a^3 with
+// rho' of the step's end and a of its middle (ln a halfway: the expansion's share of the
+// density change to second order), A the physical entropy, so u(rho, A) is the physical u
+// and the ratio applies to A as it stands; the step is the cosmic time between its ends.
 void CoolingModule::cool_cell(std::size_t t) {
   const CoolingSettings& s = core_.settings.cooling;
   const PassState& pass = core_.pass;
   ParticleData& p = core_.gas();
   const ParticleRange r = core_.task_cell(t).gas();
+  const TimeLine& tl = core_.time_line;
   const double* rho = p.column(Field::density);
   const double* m = p.column(p.has(Field::mass_full) ? Field::mass_full : Field::mass);
   double* A = p.column(Field::entropy_full);
   double* radiated = p.column(Field::radiated_energy);
   for (std::size_t i = r.begin; i < r.end; ++i) {
     if (!pass.is_active(p, i)) continue;
-    const double dt = core_.time_line.duration(p.ti_begin()[i], p.ti_end()[i]);
-    const double u = eos_.internal_energy_from_entropy(rho[i], A[i]);
-    const double u_cgs = u * s.specific_energy_in_cgs;
-    const double cooled =
-        model_.cooled_energy(u_cgs, rho[i] * s.density_in_cgs, dt * s.time_in_cgs);
+    const integertime_t b = p.ti_begin()[i], e = p.ti_end()[i];
+    const double dt = tl.duration(b, e);
+    const double a = tl.comoving() ? tl.scale_factor(b + (e - b) / 2) : 1.0;
+    const double rho_cgs = rho[i] * s.density_in_cgs / (a * a * a);
+    const double u_cgs = eos_.internal_energy_from_entropy(rho_cgs, A[i] * s.entropy_in_cgs);
+    const double cooled = model_.cooled_energy(u_cgs, rho_cgs, dt * s.time_in_cgs);
     if (!(cooled < u_cgs)) continue;
     const double ratio = cooled / u_cgs;
     A[i] *= ratio;
-    radiated[i] += m[i] * u * (1.0 - ratio);
+    radiated[i] += m[i] * (u_cgs - cooled) / s.specific_energy_in_cgs;
   }
 }
 
@@ -125,11 +136,14 @@ void CoolingModule::limit_time_steps(Species s, ParticleData& p, ParticleRange r
   const double* A = p.column(Field::entropy_full);
   double* dt = p.column(Field::time_step);
   const double u_min = model_.minimum_energy();
+  const double a = core_.time_line.scale_factor(pass.now);
+  const double rho_in_cgs = c.density_in_cgs / (a * a * a);  // physical (cool_cell)
   for (std::size_t i = r.begin; i < r.end; ++i) {
     if (!pass.is_active(p, i)) continue;
-    const double u_cgs = eos_.internal_energy_from_entropy(rho[i], A[i]) * c.specific_energy_in_cgs;
+    const double rho_cgs = rho[i] * rho_in_cgs;
+    const double u_cgs = eos_.internal_energy_from_entropy(rho_cgs, A[i] * c.entropy_in_cgs);
     if (u_cgs < 1.01 * u_min) continue;
-    const double rate = model_.energy_rate(u_cgs, rho[i] * c.density_in_cgs);  // erg/g/s
+    const double rate = model_.energy_rate(u_cgs, rho_cgs);  // erg/g/s
     if (!(rate < 0.0)) continue;
     lower_time_step(dt[i], c.cooling_tstep_mult * u_cgs / (-rate * c.time_in_cgs));
   }

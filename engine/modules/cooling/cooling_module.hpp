@@ -16,6 +16,10 @@
 // the update is stable and exact for any step; the limit keeps the coupling to the
 // hydrodynamics (which sees the cooling once per step) close.
 //
+// Comoving runs: the physical density rho'/a^3 (a of the step's middle) and the physical u
+// of the entropy, the cosmic time of the step, Compton cooling at the redshift of the pass;
+// the radiated energy is physical.
+//
 // A pass that is aborted (the interaction lists do not hold) may already have cooled
 // some cells: the kick states and radiated energies of the active gas are saved in
 // prepare_pass and restored in abort_pass, so the pass's re-run cools them once.
@@ -52,7 +56,8 @@ class CoolingModule final : public Module {
   cooling::CoolingModel model_;
   EquationOfState eos_;
   int type_ = 0;
-  bool cooling_pass_ = false;  // this pass closes steps
+  bool cooling_pass_ = false;        // this pass closes steps
+  double model_scale_factor_ = 0.0;  // comoving: the scale factor of the model's redshift (0: none)
   // Per gas particle, saved for the active ones in prepare_pass (abort_pass).
   std::vector<double> saved_entropy_, saved_radiated_;
 };

@@ -10,10 +10,11 @@ struct CoolingSettings {
   // The model and its parameters in cgs (physics/cooling/cooling_model.hpp); model
   // none: no cooling module.
   cooling::CoolingParameters physics;
-  // Internal units in cgs: density, specific energy and time.
+  // Internal units in cgs: density, specific energy, time and entropy A = P / rho^gamma.
   double density_in_cgs = 1.0;
   double specific_energy_in_cgs = 1.0;
   double time_in_cgs = 1.0;
+  double entropy_in_cgs = 1.0;
   // dt <= cooling_tstep_mult u / |du/dt| (SWIFT's LambdaCooling:cooling_tstep_mult);
   // 0: no limit (SWIFT's default).
   double cooling_tstep_mult = 0.0;
