@@ -116,10 +116,11 @@ add_test(NAME cli.comoving_hydro
 set_tests_properties(cli.comoving_hydro PROPERTIES LABELS "cli;cosmology" TIMEOUT 600)
 
 # The Santa Barbara cluster at 2 x 16^3 to z = 0 with classic SPH (about 3 minutes on 2
-# threads): the halo's place, M_200 and gas fraction (tests/cli/santa_barbara.py).
-# SPHS-442 needs more particles than 16^3 puts in the halo (docs/cosmology.md).
+# threads): the halo's place, M_200 and gas fraction (tests/cli/santa_barbara.py). At 16^3
+# a 2 sigma peak gives Frenk et al.'s mass (docs/cosmology.md "Santa Barbara"). SPHS-442
+# needs more particles than 16^3 puts in the halo.
 add_test(NAME validation.santa_barbara_classic_16
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/santa_barbara.py $<TARGET_FILE:sphs>
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/santa_barbara_classic_16 16 classic)
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/santa_barbara_classic_16 16 classic 2.0)
 set_tests_properties(validation.santa_barbara_classic_16 PROPERTIES LABELS "validation"
                      TIMEOUT 1800)

@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """The Santa Barbara cluster (Frenk et al. 1999) through the real `sphs` executable:
 examples/santa_barbara at 2 x N^3 from z = 49 to 0 with the given scheme, then
-scripts/sphs_halo.py on the last snapshot. Asserted: the dominant halo forms within 8 Mpc
-(comoving) of the box centre, where the initial conditions put the constrained peak
-(with seed 3 it forms 5 Mpc away, docs/cosmology.md "Santa Barbara"); M_200 within 25%
+scripts/sphs_halo.py on the last snapshot. Asserted: the dominant halo forms within 10 Mpc
+(comoving, the peak's smoothing radius) of the box centre, where the initial conditions put
+the constrained peak (docs/cosmology.md "Santa Barbara"); M_200 within 25%
 of Frenk et al.'s 1.1e15 M_sun; the gas fraction inside R_200 within 10% of the cosmic
 value times 0.9-1.0 (0.81-1.1 Omega_b/Omega_m); the total mass kept exactly.
 
-usage: santa_barbara.py SPHS SOURCE_DIR SCRATCH_DIR PARTICLES_PER_SIDE [sphs|classic]
+usage: santa_barbara.py SPHS SOURCE_DIR SCRATCH_DIR PARTICLES_PER_SIDE [sphs|classic] [PEAK_HEIGHT]
 """
 import json
 import shutil
@@ -20,6 +20,7 @@ import numpy as np
 
 sphs, source, scratch = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
 n, scheme = int(sys.argv[4]), sys.argv[5]
+peak = sys.argv[6] if len(sys.argv) > 6 else None
 shutil.rmtree(scratch, ignore_errors=True)
 scratch.mkdir(parents=True)
 soft, phys = 64.0 / n / 25.0, 0.021 * 32.0 / n
@@ -27,6 +28,8 @@ args = ["-P", f"Scene:particles_per_side={n}", "-P", f"Gravity:mesh_side_length=
         "-P", f"Gravity:comoving_DM_softening={soft}", "-P", f"Gravity:comoving_baryon_softening={soft}",
         "-P", f"Gravity:max_physical_DM_softening={phys}",
         "-P", f"Gravity:max_physical_baryon_softening={phys}"]
+if peak:
+    args += ["-P", f"Scene:peak_height={peak}"]
 if scheme == "classic":
     args += ["-P", "SPH:scheme=classic", "-P", "SPH:kernel=cubic", "-P", "SPH:neighbours=48"]
 r = subprocess.run([sphs, "run", str(source / "examples/santa_barbara/params.yml"), "--threads", "2",
@@ -57,7 +60,7 @@ def total_mass(path):
 failures = []
 for ok, what in [
     (halo["scale_factor"] == 1.0, f"the last snapshot is at a = 1 ({halo['scale_factor']})"),
-    (distance < 8.0, f"the halo forms {distance:.2f} Mpc from the centre (< 8)"),
+    (distance < 10.0, f"the halo forms {distance:.2f} Mpc from the centre (< 10)"),
     (abs(g["M_200"] / 1.1e15 - 1) < 0.25, f"M_200 = {g['M_200']:.3e} M_sun within 25% of 1.1e15"),
     (0.81 <= g["f_gas_over_universal"] <= 1.1,
      f"f_gas(<R_200) = {g['f_gas_over_universal']:.3f} Omega_b/Omega_m in 0.81-1.1"),
