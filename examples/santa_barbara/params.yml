@@ -3,7 +3,7 @@
 # The Santa Barbara cluster (Frenk et al. 1999): standard CDM, Omega_m = 1 (Omega_b =
 # 0.1), h = 0.5, sigma_8 = 0.9, BBKS with Gamma = 0.5, a 64 Mpc box, 2 x 32^3 particles
 # (dark matter and gas from one lattice, SWIFT's split) from z = 49 to 0, with a
-# Hoffman-Ribak 2 sigma peak of 10 Mpc at the centre, where the cluster forms.
+# Hoffman-Ribak 2.5 sigma peak of 10 Mpc at the centre; the cluster forms 8 Mpc from it.
 # SPHS/HOCT4-442 here; classic: -P SPH:scheme=classic -P SPH:kernel=cubic -P SPH:neighbours=48
 InternalUnitSystem:
   UnitMass_in_cgs: 1.98841e43       # 1e10 Msun
@@ -27,7 +27,7 @@ Scene:
   bbks_shape: 0.5                   # standard CDM: Gamma = Omega_m h
   sigma_8: 0.9
   second_order: true
-  peak_height: 2.0                  # in sigma of the field smoothed on peak_radius
+  peak_height: 2.5                  # in sigma of the field smoothed on peak_radius
   peak_radius: 10.0                 # Mpc
   initial_temperature: 100.0        # K at z = 49 (neutral)
 SPH:
