@@ -12,7 +12,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SPHS_NATIVE "Optimise for the build machine (-march=native)" ON)
-option(SPHS_ENABLE_MPI "Build with Open MPI domain decomposition (not implemented yet)" OFF)
 option(SPHS_BUILD_TESTS "Build the tests" ON)
 option(SPHS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 set(SPHS_SANITIZE "" CACHE STRING "Sanitizers: address,undefined | thread | empty")
@@ -29,9 +28,37 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 # GSL for the quadratures and ODEs of the cosmology (libgsl-dev, pkg-config file).
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-if(SPHS_ENABLE_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
+# Open MPI (libopenmpi-dev, the C API) for runs over several processes under mpirun,
+# and METIS (libmetis-dev, no CMake package) for the domain decomposition
+# (docs/mpi.md). Each is built in when found, unless switched off; asked for and
+# missing is an error.
+find_package(MPI QUIET COMPONENTS C)
+find_path(METIS_INCLUDE_DIR metis.h)
+find_library(METIS_LIBRARY metis)
+set(_sphs_metis_found OFF)
+if(METIS_INCLUDE_DIR AND METIS_LIBRARY)
+  set(_sphs_metis_found ON)
 endif()
+# Caches written while the option was a placeholder hold OFF by default: forget that value.
+get_property(_sphs_mpi_doc CACHE SPHS_ENABLE_MPI PROPERTY HELPSTRING)
+if(_sphs_mpi_doc MATCHES "not implemented")
+  unset(SPHS_ENABLE_MPI CACHE)
+endif()
+option(SPHS_ENABLE_MPI "Build with Open MPI (sphs runs under mpirun; default: ON when found)"
+       ${MPI_C_FOUND})
+option(SPHS_ENABLE_METIS "Build with METIS (the metis decompositions; default: ON when found)"
+       ${_sphs_metis_found})
+if(SPHS_ENABLE_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "SPHS_ENABLE_MPI is ON but no MPI C library was found: install "
+                      "libopenmpi-dev openmpi-bin (bash scripts/install-dependencies.sh) or "
+                      "configure with -DSPHS_ENABLE_MPI=OFF")
+endif()
+if(SPHS_ENABLE_METIS AND NOT _sphs_metis_found)
+  message(FATAL_ERROR "SPHS_ENABLE_METIS is ON but metis.h or libmetis was not found: install "
+                      "libmetis-dev (bash scripts/install-dependencies.sh) or configure with "
+                      "-DSPHS_ENABLE_METIS=OFF")
+endif()
+message(STATUS "sphs: MPI ${SPHS_ENABLE_MPI}, METIS ${SPHS_ENABLE_METIS}")
 
 # Warnings and optimisation flags shared by every target of ours.
 add_library(sphs_options INTERFACE)

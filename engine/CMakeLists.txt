@@ -4,6 +4,6 @@ add_library(sphs_engine_core INTERFACE)
 target_include_directories(sphs_engine_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphs_engine_core INTERFACE sphs_options sphs_physics)
 
-foreach(sub units params log io scene settings timeline space modules driver runner app)
+foreach(sub units params log io scene settings timeline space mpi modules driver runner app)
   add_subdirectory(${sub})
 endforeach()

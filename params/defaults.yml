@@ -300,6 +300,14 @@ Scheduler:
   cell_split_size: 400  # integer >= 1: a cell with more particles is split into octants
   profile: ""           # string: CSV file of per-task timings (as --profile); empty = none
 
+# DomainDecomposition: The assignment of the top-level cells to the ranks of a run under mpirun
+# (SWIFT's keys; sphs decompose PARAMS --ranks N shows it) (optional section, not used by this file)
+# DomainDecomposition:
+#   initial_type: metis          # string, one of sfc | metis | region | memory: the first assignment of top-level cells to ranks: sfc (the Hilbert curve through the top cells cut into pieces of equal estimated cost), metis (METIS on the cell graph, weighted by the estimated costs of cells and interactions), region (SWIFT's: METIS without weights, equal cell counts), memory (SWIFT's: METIS balancing the particle counts)
+#   repartition_type: fullcosts  # string, one of none | fullcosts | memory: how a distributed run decomposes again: none, fullcosts (SWIFT's: METIS with the measured task costs of cells and interactions) or memory (particle counts)
+#   trigger: 0.05                # real > 0: below 1: decompose again when the ranks' measured step times differ by more than this fraction; 2 or more: every this many steps (SWIFT's meaning)
+#   minfrac: 0.95                # real in (0.5, 1]: a time-based decision is taken only after steps that updated at least this fraction of the particles
+
 # Restarts: Checkpoints for continuing a run bitwise identically (sphs run PARAMS --restart DIR;
 # README "Restarts"). A restart may change TimeIntegration:time_end, max_steps and dt_min,
 # Scheduler:threads and profile, and the Snapshots, Statistics and Restarts sections; any other

@@ -8,6 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libtbb-dev libhdf5-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev libgsl-dev
+  libopenmpi-dev openmpi-bin libmetis-dev
   python3-numpy python3-h5py python3-matplotlib python3-scipy python3-yt
 )
 

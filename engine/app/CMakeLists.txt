@@ -7,7 +7,7 @@ target_link_libraries(sphs_scene_parameters PUBLIC sphs_params sphs_scene)
 
 add_executable(sphs main.cpp swift_flags.cpp)
 target_link_libraries(sphs PRIVATE sphs_params sphs_units sphs_log sphs_scene_parameters
-                      sphs_runner CLI11::CLI11)
+                      sphs_runner sphs_mpi CLI11::CLI11)
 set_target_properties(sphs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Generated from the schema: docs/parameters.md (cmake --build <dir> --target parameters_doc)

@@ -4,6 +4,7 @@ add_library(sphs_params STATIC
   schema_registry.cpp
   schema_gravity.cpp
   schema_cosmology.cpp
+  schema_decomposition.cpp
   checks.cpp
   parameters.cpp
   value_parse.cpp

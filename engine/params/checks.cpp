@@ -61,10 +61,20 @@ void check_eos(const Parameters& p) {
         p.message("EoS", "isothermal_internal_energy", "must be > 0 for EoS:type isothermal"));
 }
 
+// SWIFT's trigger is a fraction (< 1) or a number of steps (>= 2).
+void check_decomposition(const Parameters& p) {
+  const double trigger = p.get_double("DomainDecomposition", "trigger");
+  if (trigger >= 1 && trigger < 2)
+    throw InputError(p.message(
+        "DomainDecomposition", "trigger",
+        format_real(trigger) + " is neither a fraction (< 1) nor a number of steps (>= 2)"));
+}
+
 }  // namespace
 
 std::vector<ParameterCheck> builtin_checks() {
-  return {check_initial_conditions_source, check_time_line, check_sph, check_eos};
+  return {check_initial_conditions_source, check_time_line, check_sph, check_eos,
+          check_decomposition};
 }
 
 }  // namespace sphs

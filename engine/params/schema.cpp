@@ -33,6 +33,10 @@ std::vector<SectionSpec> builtin_sections() {
       {"Snapshots", "HDF5 snapshots with an XDMF sidecar", false},
       {"Statistics", "Global conservation diagnostics written to a text file", false},
       {"Scheduler", "Threads, cell splitting, task profiling", false},
+      {"DomainDecomposition",
+       "The assignment of the top-level cells to the ranks of a run under mpirun (SWIFT's "
+       "keys; sphs decompose PARAMS --ranks N shows it)",
+       true},
       {"Restarts",
        "Checkpoints for continuing a run bitwise identically (sphs run PARAMS --restart DIR; "
        "README \"Restarts\"). A restart may change TimeIntegration:time_end, max_steps and "

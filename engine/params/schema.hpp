@@ -156,8 +156,9 @@ bool register_parameter_check(ParameterCheck check);
 // Built-in content, in schema.cpp and checks.cpp.
 std::vector<SectionSpec> builtin_sections();
 std::vector<ParameterSpec> builtin_parameters();
-std::vector<ParameterSpec> gravity_parameters();    // schema_gravity.cpp
-std::vector<ParameterSpec> cosmology_parameters();  // schema_cosmology.cpp
+std::vector<ParameterSpec> gravity_parameters();        // schema_gravity.cpp
+std::vector<ParameterSpec> cosmology_parameters();      // schema_cosmology.cpp
+std::vector<ParameterSpec> decomposition_parameters();  // schema_decomposition.cpp
 std::vector<ParameterCheck> builtin_checks();
 
 }  // namespace sphs

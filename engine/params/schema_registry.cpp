@@ -135,6 +135,7 @@ Schema::Schema() {
   for (auto& p : builtin_parameters()) add(std::move(p));
   for (auto& p : gravity_parameters()) add(std::move(p));
   for (auto& p : cosmology_parameters()) add(std::move(p));
+  for (auto& p : decomposition_parameters()) add(std::move(p));
   for (auto& c : builtin_checks()) add_check(std::move(c));
 }
 

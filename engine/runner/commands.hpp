@@ -1,4 +1,4 @@
-// The three sub-commands of `sphs` (conventions.md "Command line"), as called
+// The sub-commands of `sphs` (conventions.md "Command line"), as called
 // by engine/app/main.cpp after the command line and the parameter file have
 // been parsed. Each returns the process exit status; user errors are thrown as
 // InputError / RunError and reported by main.
@@ -12,6 +12,9 @@
 namespace sphs {
 
 class Parameters;
+namespace mpi {
+class Communicator;
+}
 
 struct RunOptions {
   int threads = 0;  // --threads (main.cpp defaults it from SPHS_THREADS); 0: Scheduler:threads,
@@ -34,5 +37,18 @@ int command_run(const Parameters& params, const RunOptions& options);
 int command_check(const Parameters& params, const RunOptions& options);
 // sphs ic: write the initial conditions the configured scene (or IC file) starts from.
 int command_ic(const Parameters& params, const std::filesystem::path& output_file);
+
+struct DecomposeOptions {
+  int ranks = 0;            // --ranks N (0: the number of processes)
+  std::string method;       // --method (empty: DomainDecomposition:initial_type)
+  std::string output_file;  // -o FILE: the per-rank table
+  RunOptions run;           // --threads and the -P values
+};
+
+// sphs decompose: the assignment of the top-level cells to ranks and its balance,
+// computed and printed on rank 0 of `world` and broadcast to every process
+// (decompose_command.cpp). Collective: every process of `world` calls it.
+int command_decompose(const std::filesystem::path& params_file, const DecomposeOptions& options,
+                      const mpi::Communicator& world);
 
 }  // namespace sphs

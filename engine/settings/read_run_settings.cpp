@@ -299,6 +299,10 @@ RunSettings read_run_settings(const Parameters& p, const RunOptions& o) {
   s.restarts = read_restarts(p);
   s.profile.file = !o.profile_file.empty() ? o.profile_file : p.get_string("Scheduler", "profile");
   s.profile.key = p.ref("Scheduler", "profile");
+  const char* DD = "DomainDecomposition";
+  s.decomposition = {p.get_string(DD, "initial_type"), p.get_string(DD, "repartition_type"),
+                     p.get_double(DD, "trigger"), p.get_double(DD, "minfrac"),
+                     p.ref(DD, "initial_type")};
   if (o.max_steps)
     s.max_steps = *o.max_steps;
   else if (p.get_int(T, "max_steps") > 0)

@@ -98,6 +98,15 @@ struct ProfileSettings {
   ParameterRef key;  // Scheduler:profile, also named when the file came from --profile
 };
 
+// DomainDecomposition (docs/mpi.md "Decomposition"): SWIFT's keys, read by sphs decompose.
+struct DecompositionSettings {
+  std::string initial_type = "metis";  // sfc | metis | region | memory
+  std::string repartition_type = "fullcosts";
+  double trigger = 0.05;  // < 1: a fraction of step time; >= 2: steps
+  double minfrac = 0.95;
+  ParameterRef initial_type_key;
+};
+
 struct RunSettings {
   std::filesystem::path parameter_file;
   UnitSystem units;
@@ -114,6 +123,7 @@ struct RunSettings {
   StatisticsSettings statistics;
   RestartSettings restarts;
   ProfileSettings profile;
+  DecompositionSettings decomposition;
   long long max_steps = -1;  // --steps, else TimeIntegration:max_steps (-1 = no limit)
 
   // The scheme of a run in `dimension` (the SPHS lattice self-correction needs N_H).
