@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <system_error>
 
@@ -42,6 +43,17 @@ void SafeFile::commit() {
     throw RunError("cannot rename " + temp_.string() + " to " + final_.string() + ": " +
                    ec.message());
   committed_ = true;
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  SafeFile file(path);
+  {
+    std::ofstream out(file.temp_path());
+    out << text;
+    out.close();
+    if (!out) throw RunError("writing " + path.string() + " failed (disk full or I/O error?)");
+  }
+  file.commit();
 }
 
 void ensure_writable_folder(const std::filesystem::path& folder) {

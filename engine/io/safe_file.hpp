@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace sphs::io {
 
@@ -26,6 +27,10 @@ class SafeFile {
   std::filesystem::path temp_;
   bool committed_ = false;
 };
+
+// `text` as the whole file `path`, through a SafeFile, checked after closing: a full disk
+// is a RunError, never a silently truncated file.
+void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 // Creates `folder` (and parents) if needed; InputError naming it if impossible
 // or not writable.

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -205,14 +204,7 @@ void check_output_location(const ParameterRef& key, const std::filesystem::path&
 // used_parameters.yml through a temporary name, checked after closing: a full
 // disk is a clear error, never a silently truncated file.
 void write_used_parameters(const std::filesystem::path& path, const std::string& yaml) {
-  io::SafeFile file(path);
-  {
-    std::ofstream out(file.temp_path());
-    out << yaml;
-    out.close();
-    if (!out) throw RunError("writing " + path.string() + " failed (disk full or I/O error?)");
-  }
-  file.commit();
+  io::write_text_file(path, yaml);
 }
 
 // Statistics:file_name of a restarted run continues the file of the run: the

@@ -4,7 +4,6 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -90,14 +89,7 @@ Report make_report(const Parameters& params, const mpi::CellGraph& g, int ranks,
 
 void write_table(const std::filesystem::path& path, const std::string& table) {
   io::ensure_writable_folder(std::filesystem::absolute(path).parent_path());
-  io::SafeFile file(path);
-  {
-    std::ofstream out(file.temp_path());
-    out << table;
-    out.close();
-    if (!out) throw RunError("writing " + path.string() + " failed (disk full or I/O error?)");
-  }
-  file.commit();
+  io::write_text_file(path, table);
 }
 
 // Rank 0's part: everything but the broadcast. Returns the assignment.
