@@ -21,8 +21,8 @@ std::uint64_t counter_hash(std::uint64_t seed, std::uint64_t counter);
 // (i, j, k in [0, n)), <|z|^2> = 1: amplitude sqrt(-ln u1), phase 2 pi u2
 // (Box-Muller), u1, u2 from counter_hash of the mode's signed wave numbers
 // (the same on every grid holding the mode). Of each pair (k, -k) only the one
-// with the lower key draws; the other is its complex conjugate, so the field is real. Excluded modes
-// (FourierField::excluded: k = 0, Nyquist) are 0.
+// with the lower key draws; the other is its complex conjugate, so the field is real. Excluded
+// modes (FourierField::excluded: k = 0, Nyquist) are 0.
 std::complex<double> unit_gaussian_mode(std::uint64_t seed, int n, int i, int j, int k);
 
 // delta_k = sqrt(P(|k|) / L^3) z_k on every stored mode: <|delta_k|^2> = P / V,
