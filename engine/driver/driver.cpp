@@ -12,6 +12,7 @@
 #include "driver/particle_state.hpp"
 #include "modules/cooling/cooling_module.hpp"
 #include "modules/dark_matter/dark_matter_module.hpp"
+#include "modules/external_potential/external_potential_module.hpp"
 #include "modules/gravity/gravity_module.hpp"
 
 namespace sphs {
@@ -54,6 +55,8 @@ Driver::Driver(ParticleSet particles, const Box& box, const EngineSettings& sett
   if (core_.particles.size(Species::dark_matter) > 0)
     modules_.push_back(std::make_unique<DarkMatterModule>(core_));
   if (settings.gravity.enabled) modules_.push_back(std::make_unique<GravityModule>(core_));
+  if (settings.external_potential.enabled())
+    modules_.push_back(std::make_unique<ExternalPotentialModule>(core_));
   if (settings.cooling.enabled()) {
     if (core_.particles.size(Species::gas) == 0)
       throw InputError("Cooling: these initial conditions hold no gas to cool");
@@ -196,7 +199,8 @@ ParticleSet Driver::drifted_state(double t) {
   // What statistics.txt reads, and the acceleration terms the velocities need.
   FieldSet fields{Field::position,          Field::velocity,       Field::mass,
                   Field::density,           Field::entropy,        Field::potential,
-                  Field::mesh_acceleration, Field::radiated_energy};
+                  Field::mesh_acceleration, Field::radiated_energy,
+                  Field::external_potential};
   for (std::size_t f = 0; f < field_count; ++f)
     if (has_tag(static_cast<Field>(f), acceleration_term)) fields.add(static_cast<Field>(f));
   ParticleSet copy;

@@ -6,6 +6,7 @@
 
 #include "cosmology/cosmology.hpp"
 #include "modules/cooling/cooling_settings.hpp"
+#include "modules/external_potential/external_potential_settings.hpp"
 #include "modules/gravity/gravity_settings.hpp"
 #include "smoothing_length/smoothing_length.hpp"
 #include "space/space.hpp"
@@ -54,6 +55,7 @@ struct EngineSettings {
   GravitySettings gravity;
   CosmologySettings cosmology;
   CoolingSettings cooling;
+  ExternalPotentialSettings external_potential;
   int threads = 1;
   bool drift_all = false;  // drift every cell every step (debugging, as SWIFT's --drift-all)
 };

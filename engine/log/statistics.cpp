@@ -30,8 +30,12 @@ struct Sums {
     // Radiative cooling: the energy each particle has radiated.
     const double* rad =
         part.has(Field::radiated_energy) ? part.column(Field::radiated_energy) : nullptr;
+    // An external potential: sum m phi_ext (its value at the particle's last force).
+    const double* ext =
+        part.has(Field::external_potential) ? part.column(Field::external_potential) : nullptr;
     for (std::size_t i = 0; i < n; ++i) {
       if (phi) potential += 0.5L * m[i] * phi[i];
+      if (ext) potential += static_cast<long double>(m[i]) * ext[i];
       if (rad) radiated += rad[i];
       const double r[3] = {x[0][i] - centre[0], x[1][i] - centre[1], x[2][i] - centre[2]};
       const double u[3] = {v[0][i], v[1][i], v[2][i]};

@@ -12,6 +12,7 @@ add_library(sphs_modules STATIC
   gravity/gravity_module.cpp
   gravity/fmm_orders.cpp
   cooling/cooling_module.cpp
+  external_potential/external_potential_module.cpp
   hydro/hydro_module.cpp)
 target_link_libraries(sphs_modules PUBLIC sphs_timeline sphs_space sphs_tasks sphs_physics)
 

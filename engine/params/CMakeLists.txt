@@ -5,6 +5,7 @@ add_library(sphs_params STATIC
   schema_gravity.cpp
   schema_cosmology.cpp
   schema_cooling.cpp
+  schema_potentials.cpp
   schema_decomposition.cpp
   checks.cpp
   parameters.cpp

@@ -159,6 +159,8 @@ std::vector<ParameterSpec> builtin_parameters();
 std::vector<ParameterSpec> gravity_parameters();        // schema_gravity.cpp
 std::vector<ParameterSpec> cosmology_parameters();      // schema_cosmology.cpp
 std::vector<ParameterSpec> cooling_parameters();        // schema_cooling.cpp
+std::vector<SectionSpec> potential_sections();          // schema_potentials.cpp
+std::vector<ParameterSpec> potential_parameters();      // schema_potentials.cpp
 std::vector<ParameterSpec> decomposition_parameters();  // schema_decomposition.cpp
 std::vector<ParameterCheck> builtin_checks();
 

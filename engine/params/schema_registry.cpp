@@ -132,10 +132,12 @@ void validate_row(const ParameterSpec& spec) {
 
 Schema::Schema() {
   for (auto& s : builtin_sections()) add_section(std::move(s));
+  for (auto& s : potential_sections()) add_section(std::move(s));
   for (auto& p : builtin_parameters()) add(std::move(p));
   for (auto& p : gravity_parameters()) add(std::move(p));
   for (auto& p : cosmology_parameters()) add(std::move(p));
   for (auto& p : cooling_parameters()) add(std::move(p));
+  for (auto& p : potential_parameters()) add(std::move(p));
   for (auto& p : decomposition_parameters()) add(std::move(p));
   for (auto& c : builtin_checks()) add_check(std::move(c));
 }

@@ -295,6 +295,86 @@ RestartSettings read_restarts(const Parameters& p) {
   return r;
 }
 
+// A static external potential (docs/external-potentials.md): SWIFT's sections, at most
+// one of them; G (and H_0 for the halo definitions) in the internal units.
+ExternalPotentialSettings read_external_potential(const Parameters& p, const UnitSystem& units) {
+  ExternalPotentialSettings e;
+  const char* found = nullptr;
+  for (const char* s : {"IsothermalPotential", "HernquistPotential", "NFWPotential"}) {
+    if (!p.has_section(s)) continue;
+    if (found)
+      throw InputError(p.message(s, "position",
+                                 std::string("one external potential per run (") + found +
+                                     " is given too)"));
+    found = s;
+  }
+  if (!found) return e;
+  if (p.has_section("Cosmology"))
+    throw InputError(p.message(found, "position",
+                               "external potentials need a non-comoving run (no Cosmology)"));
+  const std::string S = found;
+  e.section = found;
+  potentials::ExternalPotential& m = e.physics;
+  const double G = PhysicalConstants::in_units(units).newton_G;
+  // 100 km/s/Mpc in internal units (SWIFT's const_reduced_hubble).
+  const double H100 = 1e7 / (1e6 * cgs::parsec) * units.time();
+  e.relative_to_box_centre = p.get_int(S, "useabspos") == 0;
+  const std::vector<double> x = p.get_doubles(S, "position");
+  for (int d = 0; d < 3; ++d) m.centre[d] = x[static_cast<std::size_t>(d)];
+  m.epsilon = p.get_double(S, "epsilon");
+  m.timestep_mult = p.get_double(S, "timestep_mult");
+  const auto need = [&](const char* key) {
+    if (!(p.get_double(S, key) > 0.0))
+      throw InputError(p.message(S, key, "must be > 0 here"));
+    return p.get_double(S, key);
+  };
+  if (S == "IsothermalPotential") {
+    m.model = potentials::Model::isothermal;
+    m.vrot = p.get_double(S, "vrot");
+  } else if (S == "HernquistPotential") {
+    m.model = potentials::Model::hernquist;
+    if (p.get_int(S, "idealizeddisk") == 0) {
+      m.gm = G * need("mass");
+      m.scale_length = need("scalelength");
+    } else {
+      // SWIFT's idealised disk: the Hernquist halo of the NFW halo (M200, c), minus the
+      // disk and the bulge.
+      const double H0 = need("h") * H100;
+      double M200 = p.get_double(S, "M200"), V200 = p.get_double(S, "V200");
+      double R200 = p.get_double(S, "R200");
+      if (M200 > 0.0) {
+        V200 = std::cbrt(10.0 * M200 * G * H0);
+        R200 = V200 / (10.0 * H0);
+      } else if (V200 > 0.0) {
+        M200 = V200 * V200 * V200 / (10.0 * G * H0);
+        R200 = V200 / (10.0 * H0);
+      } else if (R200 > 0.0) {
+        V200 = 10.0 * H0 * R200;
+        M200 = V200 * V200 * V200 / (10.0 * G * H0);
+      } else {
+        throw InputError(p.message(S, "idealizeddisk", "1 needs one of M200, V200, R200 > 0"));
+      }
+      const double c = need("concentration");
+      const double b = 2.0 / (c * c) * (std::log1p(c) - c / (1.0 + c));
+      m.scale_length = R200 * (b + std::sqrt(b)) / (1.0 - b);
+      const double total = (R200 + m.scale_length) * (R200 + m.scale_length) / (R200 * R200) * M200;
+      const double halo = total - M200 * (p.get_double(S, "diskfraction") +
+                                          p.get_double(S, "bulgefraction"));
+      if (!(halo > 0.0))
+        throw InputError(p.message(S, "diskfraction", "leaves no mass in the halo"));
+      m.gm = G * halo;
+    }
+  } else {
+    m.model = potentials::Model::nfw;
+    const double H0 = p.get_double(S, "h") * H100;
+    const double M200 = p.get_double(S, "M_200");
+    m.gm = G * M200;
+    m.concentration = p.get_double(S, "concentration");
+    m.scale_length = std::cbrt(G * M200 / (100.0 * H0 * H0)) / m.concentration;  // R_200 / c
+  }
+  return e;
+}
+
 }  // namespace
 
 RunSettings read_run_settings(const Parameters& p, const RunOptions& o) {
@@ -309,6 +389,7 @@ RunSettings read_run_settings(const Parameters& p, const RunOptions& o) {
   s.engine = read_engine(p, o);
   if (p.has_section("Gravity")) s.engine.gravity = read_gravity(p, s.units);
   if (p.has_section("Cooling")) s.engine.cooling = read_cooling(p, s.units);
+  s.engine.external_potential = read_external_potential(p, s.units);
   if (p.has_section("Cosmology")) {
     if (s.scheme.eos.kind == EquationOfState::Kind::isothermal)
       throw InputError(

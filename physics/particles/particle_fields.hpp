@@ -113,6 +113,10 @@ enum class Field : unsigned {
   // --- radiative cooling (docs/cooling.md) ---------------------------------------------
   radiated_energy,  // 1, energy the particle has radiated since the start of the run
 
+  // --- static external potential (docs/external-potentials.md) -----------------------
+  external_acceleration,  // 3, the external potential's acceleration at the last evaluation
+  external_potential,     // 1, the external potential there (per unit mass)
+
   count_  // number of fields; keep last
 };
 
@@ -204,6 +208,8 @@ constexpr std::array<FieldInfo, field_count> field_table() {
       {Field::mesh_potential, "mesh_potential", 1, R, kept},
       {Field::gravity_interactions, "gravity_interactions", 1, I, scratch},
       {Field::radiated_energy, "radiated_energy", 1, R, state},
+      {Field::external_acceleration, "external_acceleration", 3, R, kept | acceleration_term},
+      {Field::external_potential, "external_potential", 1, R, kept},
   }};
 }
 
