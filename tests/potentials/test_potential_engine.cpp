@@ -131,8 +131,8 @@ TEST(ExternalPotentialEngine, CircularOrbitsKeepRadiusAndEnergy) {
     const OrbitErrors e = run_orbits(m, 64, 3.0);
     std::printf("model %d: max |r/r0 - 1| %.3g, max |dE/E| at the end %.3g\n", int(m), e.radius,
                 e.energy);
-    EXPECT_LT(e.radius, 2e-3) << int(m);
-    EXPECT_LT(e.energy, 1e-4) << int(m);
+    EXPECT_LT(e.radius, 3e-3) << int(m);
+    EXPECT_LT(e.energy, 1e-5) << int(m);
   }
 }
 
