@@ -6,3 +6,11 @@ add_executable(test_external_potential test_potential_formulas.cpp test_potentia
 target_link_libraries(test_external_potential PRIVATE sphs_engine_instances GTest::gtest_main)
 gtest_discover_tests(test_external_potential DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS external_potential)
+
+# The sections through sphs check and sphs run: the plan, the refusals, E_tot of
+# statistics.txt for test particles in a Hernquist halo.
+add_test(NAME cli.external_potential
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_external_potential.py
+                 $<TARGET_FILE:sphs> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_external_potential)
+set_tests_properties(cli.external_potential PROPERTIES LABELS "cli;external_potential" TIMEOUT 120)

@@ -70,6 +70,18 @@ void ExternalPotentialModule::run_task(const Task& task, int) {
   }
 }
 
+void ExternalPotentialModule::synchronise_velocities(ParticleSet& copy, integertime_t) const {
+  for (Species s : {Species::gas, Species::dark_matter}) {
+    ParticleData& p = copy[s];
+    if (!p.has(Field::external_potential)) continue;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      std::array<double, 3> dx{};
+      for (int d = 0; d < 3; ++d) dx[d] = p.at(Field::position, i, d) - model_.centre[d];
+      p.at(Field::external_potential, i) = potentials::evaluate(model_, dx).potential;
+    }
+  }
+}
+
 // SWIFT's criteria (physics/potentials/external_potential.hpp), with the velocity of the
 // kick state (SWIFT's v_full) and the external acceleration.
 void ExternalPotentialModule::limit_time_steps(Species s, ParticleData& p, ParticleRange r,

@@ -3,7 +3,8 @@
 // `external_potential`, after the cell's drift and before its kick2. It evaluates the
 // pure functions of physics/potentials/ at the active particles' positions (gas and dark
 // matter) into Field::external_acceleration, an acceleration term the kicks sum, and
-// Field::external_potential, which statistics.txt adds to E_pot as m phi. Its time-step
+// Field::external_potential, which statistics.txt adds to E_pot as m phi (re-evaluated at
+// the drifted positions of the output copy, so E_pot and E_kin are of the same time). Its time-step
 // criterion is SWIFT's (limit_time_steps). Non-comoving runs only.
 #pragma once
 
@@ -24,6 +25,8 @@ class ExternalPotentialModule final : public Module {
   void run_task(const Task& task, int thread) override;
   void limit_time_steps(Species s, ParticleData& p, ParticleRange r,
                         const PassState& pass) override;
+  // Output: the potential of `copy` at its drifted positions (statistics.txt, snapshots).
+  void synchronise_velocities(ParticleSet& copy, integertime_t now) const override;
 
   const potentials::ExternalPotential& potential() const { return model_; }
 
