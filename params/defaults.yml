@@ -332,39 +332,39 @@ Restarts:
 # IsothermalPotential: A static singular isothermal sphere, softened (SWIFT's keys;
 # docs/external-potentials.md) (optional section, not used by this file)
 # IsothermalPotential:
-#   useabspos: 0      # integer in [0, 1]: 1: position is absolute; 0: relative to the centre of the box
-#   position:         # list of reals, 3 to 3 values, required [internal length]: centre of the potential (see useabspos)
-#   epsilon:          # real >= 0, required [internal length]: softening length of the potential
-#   timestep_mult: 0  # real >= 0: dt <= timestep_mult |a| / |da/dt| along the orbit; 0: no limit
-#   vrot:             # real > 0, required [internal velocity]: the circular velocity of the sphere
+#   useabspos: 0         # integer in [0, 1]: 1: position is absolute; 0: relative to the centre of the box
+#   position: [0, 0, 0]  # list of reals, 3 to 3 values [internal length]: centre of the potential (see useabspos)
+#   epsilon:             # real >= 0, required [internal length]: softening length of the potential
+#   timestep_mult: 0     # real >= 0: dt <= timestep_mult |a| / |da/dt| along the orbit; 0: no limit
+#   vrot:                # real > 0, required [internal velocity]: the circular velocity of the sphere
 
 # HernquistPotential: A static Hernquist halo, phi = -G M / (r + a) (SWIFT's keys;
 # docs/external-potentials.md) (optional section, not used by this file)
 # HernquistPotential:
-#   useabspos: 0      # integer in [0, 1]: 1: position is absolute; 0: relative to the centre of the box
-#   position:         # list of reals, 3 to 3 values, required [internal length]: centre of the potential (see useabspos)
-#   epsilon:          # real >= 0, required [internal length]: softening length of the potential
-#   timestep_mult:    # real > 0, required: dt <= timestep_mult x the circular period at the particle's (softened) radius
-#   idealizeddisk: 0  # integer in [0, 1]: 0: mass and scalelength; 1: the halo of SWIFT's idealised disk, from one of M200, V200, R200 with concentration and h
-#   mass: 0           # real >= 0 [internal mass]: idealizeddisk 0: the total mass
-#   scalelength: 0    # real >= 0 [internal length]: idealizeddisk 0: the scale length a
-#   M200: 0           # real >= 0 [internal mass]: idealizeddisk 1: M_200 (or V200, R200)
-#   V200: 0           # real >= 0 [internal velocity]: idealizeddisk 1: V_200
-#   R200: 0           # real >= 0 [internal length]: idealizeddisk 1: R_200
-#   h: 0              # real >= 0: idealizeddisk 1: H_0 / (100 km/s/Mpc)
-#   concentration: 0  # real >= 0: idealizeddisk 1: the NFW concentration
-#   diskfraction: 0   # real in [0, 1): idealizeddisk 1: share of M_200 in the disk (not in the halo)
-#   bulgefraction: 0  # real in [0, 1): idealizeddisk 1: share of M_200 in the bulge (not in the halo)
+#   useabspos: 0         # integer in [0, 1]: 1: position is absolute; 0: relative to the centre of the box
+#   position: [0, 0, 0]  # list of reals, 3 to 3 values [internal length]: centre of the potential (see useabspos)
+#   epsilon:             # real >= 0, required [internal length]: softening length of the potential
+#   timestep_mult:       # real > 0, required: dt <= timestep_mult x the circular period at the particle's (softened) radius
+#   idealizeddisk: 0     # integer in [0, 1]: 0: mass and scalelength; 1: the halo of SWIFT's idealised disk, from one of M200, V200, R200 with concentration and h
+#   mass: 0              # real >= 0 [internal mass]: idealizeddisk 0: the total mass
+#   scalelength: 0       # real >= 0 [internal length]: idealizeddisk 0: the scale length a
+#   M200: 0              # real >= 0 [internal mass]: idealizeddisk 1: M_200 (or V200, R200)
+#   V200: 0              # real >= 0 [internal velocity]: idealizeddisk 1: V_200
+#   R200: 0              # real >= 0 [internal length]: idealizeddisk 1: R_200
+#   h: 0                 # real >= 0: idealizeddisk 1: H_0 / (100 km/s/Mpc)
+#   concentration: 0     # real >= 0: idealizeddisk 1: the NFW concentration
+#   diskfraction: 0      # real in [0, 1): idealizeddisk 1: share of M_200 in the disk (not in the halo)
+#   bulgefraction: 0     # real in [0, 1): idealizeddisk 1: share of M_200 in the bulge (not in the halo)
 
 # NFWPotential: A static NFW halo given by M_200, the concentration and h (SWIFT's keys;
 # docs/external-potentials.md) (optional section, not used by this file)
 # NFWPotential:
-#   useabspos: 0      # integer in [0, 1]: 1: position is absolute; 0: relative to the centre of the box
-#   position:         # list of reals, 3 to 3 values, required [internal length]: centre of the potential (see useabspos)
-#   epsilon:          # real >= 0, required [internal length]: softening length of the potential
-#   timestep_mult:    # real > 0, required: dt <= timestep_mult x the circular period at the particle's (softened) radius
-#   M_200:            # real > 0, required [internal mass]: mass within R_200 (mean density 200 times critical)
-#   concentration:    # real > 0, required: c = R_200 / r_s
-#   h:                # real > 0, required: H_0 / (100 km/s/Mpc) of the critical density
-#   bulgefraction: 0  # real in [0, 0]: SWIFT's; only 0 (see the docs)
-#   diskfraction: 0   # real in [0, 0]: SWIFT's; only 0 (see the docs)
+#   useabspos: 0         # integer in [0, 1]: 1: position is absolute; 0: relative to the centre of the box
+#   position: [0, 0, 0]  # list of reals, 3 to 3 values [internal length]: centre of the potential (see useabspos)
+#   epsilon:             # real >= 0, required [internal length]: softening length of the potential
+#   timestep_mult:       # real > 0, required: dt <= timestep_mult x the circular period at the particle's (softened) radius
+#   M_200:               # real > 0, required [internal mass]: mass within R_200 (mean density 200 times critical)
+#   concentration:       # real > 0, required: c = R_200 / r_s
+#   h:                   # real > 0, required: H_0 / (100 km/s/Mpc) of the critical density
+#   bulgefraction: 0     # real in [0, 0]: SWIFT's; only 0 (see the docs)
+#   diskfraction: 0      # real in [0, 0]: SWIFT's; only 0 (see the docs)

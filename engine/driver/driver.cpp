@@ -197,10 +197,9 @@ void Driver::drift_all_to(double t) {
 ParticleSet Driver::drifted_state(double t) {
   drift_all_to(t);
   // What statistics.txt reads, and the acceleration terms the velocities need.
-  FieldSet fields{Field::position,          Field::velocity,       Field::mass,
-                  Field::density,           Field::entropy,        Field::potential,
-                  Field::mesh_acceleration, Field::radiated_energy,
-                  Field::external_potential};
+  FieldSet fields{Field::position,          Field::velocity,        Field::mass,
+                  Field::density,           Field::entropy,         Field::potential,
+                  Field::mesh_acceleration, Field::radiated_energy, Field::external_potential};
   for (std::size_t f = 0; f < field_count; ++f)
     if (has_tag(static_cast<Field>(f), acceleration_term)) fields.add(static_cast<Field>(f));
   ParticleSet copy;

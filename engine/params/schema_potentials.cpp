@@ -7,12 +7,12 @@ namespace sphs {
 namespace {
 
 void add_common(std::vector<ParameterSpec>& out, const std::string& S, bool mult_required) {
-  out.push_back(int_key(S, "useabspos", 0,
-                        "1: position is absolute; 0: relative to the centre of the box")
-                    .at_least(0)
-                    .at_most(1));
-  out.push_back(required_key(S, "position", ParameterType::real_list, "internal length",
-                             "centre of the potential (see useabspos)")
+  out.push_back(
+      int_key(S, "useabspos", 0, "1: position is absolute; 0: relative to the centre of the box")
+          .at_least(0)
+          .at_most(1));
+  out.push_back(reals_key(S, "position", {0.0, 0.0, 0.0}, "internal length",
+                          "centre of the potential (see useabspos)")
                     .items(3, 3));
   out.push_back(required_key(S, "epsilon", ParameterType::real, "internal length",
                              "softening length of the potential")
@@ -61,20 +61,19 @@ std::vector<ParameterSpec> potential_parameters() {
                         "from one of M200, V200, R200 with concentration and h")
                     .at_least(0)
                     .at_most(1));
-  out.push_back(real_key(H, "mass", 0.0, "internal mass", "idealizeddisk 0: the total mass")
-                    .at_least(0));
-  out.push_back(real_key(H, "scalelength", 0.0, "internal length",
-                         "idealizeddisk 0: the scale length a")
-                    .at_least(0));
+  out.push_back(
+      real_key(H, "mass", 0.0, "internal mass", "idealizeddisk 0: the total mass").at_least(0));
+  out.push_back(
+      real_key(H, "scalelength", 0.0, "internal length", "idealizeddisk 0: the scale length a")
+          .at_least(0));
   out.push_back(real_key(H, "M200", 0.0, "internal mass", "idealizeddisk 1: M_200 (or V200, R200)")
                     .at_least(0));
-  out.push_back(real_key(H, "V200", 0.0, "internal velocity", "idealizeddisk 1: V_200")
-                    .at_least(0));
-  out.push_back(real_key(H, "R200", 0.0, "internal length", "idealizeddisk 1: R_200")
-                    .at_least(0));
+  out.push_back(
+      real_key(H, "V200", 0.0, "internal velocity", "idealizeddisk 1: V_200").at_least(0));
+  out.push_back(real_key(H, "R200", 0.0, "internal length", "idealizeddisk 1: R_200").at_least(0));
   out.push_back(real_key(H, "h", 0.0, "", "idealizeddisk 1: H_0 / (100 km/s/Mpc)").at_least(0));
-  out.push_back(real_key(H, "concentration", 0.0, "", "idealizeddisk 1: the NFW concentration")
-                    .at_least(0));
+  out.push_back(
+      real_key(H, "concentration", 0.0, "", "idealizeddisk 1: the NFW concentration").at_least(0));
   out.push_back(real_key(H, "diskfraction", 0.0, "",
                          "idealizeddisk 1: share of M_200 in the disk (not in the halo)")
                     .at_least(0)
@@ -88,8 +87,8 @@ std::vector<ParameterSpec> potential_parameters() {
   out.push_back(required_key(N, "M_200", ParameterType::real, "internal mass",
                              "mass within R_200 (mean density 200 times critical)")
                     .greater_than(0));
-  out.push_back(required_key(N, "concentration", ParameterType::real, "", "c = R_200 / r_s")
-                    .greater_than(0));
+  out.push_back(
+      required_key(N, "concentration", ParameterType::real, "", "c = R_200 / r_s").greater_than(0));
   out.push_back(
       required_key(N, "h", ParameterType::real, "", "H_0 / (100 km/s/Mpc) of the critical density")
           .greater_than(0));

@@ -303,15 +303,15 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
   for (const char* s : {"IsothermalPotential", "HernquistPotential", "NFWPotential"}) {
     if (!p.has_section(s)) continue;
     if (found)
-      throw InputError(p.message(s, "position",
-                                 std::string("one external potential per run (") + found +
-                                     " is given too)"));
+      throw InputError(
+          p.message(s, "position",
+                    std::string("one external potential per run (") + found + " is given too)"));
     found = s;
   }
   if (!found) return e;
   if (p.has_section("Cosmology"))
-    throw InputError(p.message(found, "position",
-                               "external potentials need a non-comoving run (no Cosmology)"));
+    throw InputError(
+        p.message(found, "position", "external potentials need a non-comoving run (no Cosmology)"));
   const std::string S = found;
   e.section = found;
   potentials::ExternalPotential& m = e.physics;
@@ -324,8 +324,7 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
   m.epsilon = p.get_double(S, "epsilon");
   m.timestep_mult = p.get_double(S, "timestep_mult");
   const auto need = [&](const char* key) {
-    if (!(p.get_double(S, key) > 0.0))
-      throw InputError(p.message(S, key, "must be > 0 here"));
+    if (!(p.get_double(S, key) > 0.0)) throw InputError(p.message(S, key, "must be > 0 here"));
     return p.get_double(S, key);
   };
   if (S == "IsothermalPotential") {
@@ -358,8 +357,8 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
       const double b = 2.0 / (c * c) * (std::log1p(c) - c / (1.0 + c));
       m.scale_length = R200 * (b + std::sqrt(b)) / (1.0 - b);
       const double total = (R200 + m.scale_length) * (R200 + m.scale_length) / (R200 * R200) * M200;
-      const double halo = total - M200 * (p.get_double(S, "diskfraction") +
-                                          p.get_double(S, "bulgefraction"));
+      const double halo =
+          total - M200 * (p.get_double(S, "diskfraction") + p.get_double(S, "bulgefraction"));
       if (!(halo > 0.0))
         throw InputError(p.message(S, "diskfraction", "leaves no mass in the halo"));
       m.gm = G * halo;

@@ -142,8 +142,8 @@ TEST(ExternalPotentialEngine, OneAndTwoThreadsBitwise) {
   set.dark_matter() = circular_orbits(p, 400);
   ParticleSet out[2];
   for (int threads : {1, 2}) {
-    auto sim = make_simulation(kChoice, set, test::closed_box(kSide),
-                               run_settings(p, threads, 0.5));
+    auto sim =
+        make_simulation(kChoice, set, test::closed_box(kSide), run_settings(p, threads, 0.5));
     sim->start(true);
     while (!sim->finished()) sim->step();
     out[threads - 1] = sim->particle_set();

@@ -89,9 +89,9 @@ TEST(ExternalPotentialFormulas, AccelerationIsMinusGradientOfPotential) {
   double worst = 0.0;
   for (double eps : {0.0, 0.05}) {
     for (const ExternalPotential& p : {isothermal(eps), hernquist(eps), nfw(eps)}) {
-      for (const std::array<double, 3> x : {std::array<double, 3>{0.3, -0.2, 0.1},
-                                            std::array<double, 3>{1.5, 0.7, -2.0},
-                                            std::array<double, 3>{-0.02, 0.03, 0.01}}) {
+      for (const std::array<double, 3> x :
+           {std::array<double, 3>{0.3, -0.2, 0.1}, std::array<double, 3>{1.5, 0.7, -2.0},
+            std::array<double, 3>{-0.02, 0.03, 0.01}}) {
         const auto a = potentials::evaluate(p, x).acceleration;
         const double amag = std::hypot(a[0], a[1], a[2]);
         for (int d = 0; d < 3; ++d) {

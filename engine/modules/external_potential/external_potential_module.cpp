@@ -11,7 +11,8 @@ ExternalPotentialModule::ExternalPotentialModule(EngineCore& core)
     : core_(core), model_(core.settings.external_potential.physics) {
   const ExternalPotentialSettings& s = core.settings.external_potential;
   if (core.box.dimension != 3)
-    throw InputError(std::string(s.section) + ": an external potential needs a 3D run (this one is " +
+    throw InputError(std::string(s.section) +
+                     ": an external potential needs a 3D run (this one is " +
                      std::to_string(core.box.dimension) + "D)");
   if (core.time_line.comoving())
     throw InputError(std::string(s.section) + ": external potentials need a non-comoving run");
