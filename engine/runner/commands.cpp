@@ -390,15 +390,11 @@ int command_run(const Parameters& params, const RunOptions& options) {
                                : settings.statistics.scale_factor_first > 0.0
                                    ? settings.statistics.scale_factor_first
                                    : comoving->parameters().a_begin;
-  if (comoving && stats_dt > 0.0 && !(stats_dt > 1.0))
-    throw InputError("Statistics:delta_time = " + std::to_string(stats_dt) +
-                     " must be > 1 in a comoving run (the ratio of successive scale factors)");
+  if (comoving && stats_dt > 0.0) check_output_ratio("Statistics:delta_time", stats_dt);
   auto statistics_after = [&](double t) {
     if (!comoving)
       return tl.time_begin + stats_dt * std::round((t - tl.time_begin) / stats_dt + 1.0);
-    const double k = std::round(std::log(comoving->scale_factor_at_time(t) / stats_a_first) /
-                                std::log(stats_dt));
-    return comoving->time_since_big_bang(stats_a_first * std::pow(stats_dt, k + 1.0));
+    return comoving_output_after(*comoving, stats_a_first, stats_dt, t);
   };
   double next_stats = restarting ? ck.next_statistics
                       : comoving ? comoving->time_since_big_bang(stats_a_first)

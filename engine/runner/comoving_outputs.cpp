@@ -6,6 +6,18 @@
 
 namespace sphs {
 
+void check_output_ratio(const std::string& key, double ratio) {
+  if (!(ratio > 1.0))
+    throw InputError(key + " = " + std::to_string(ratio) +
+                     " must be > 1 in a comoving run (the ratio of successive scale factors)");
+}
+
+double comoving_output_after(const cosmology::Cosmology& c, double a_first, double ratio,
+                             double t) {
+  const double k = std::round(std::log(c.scale_factor_at_time(t) / a_first) / std::log(ratio));
+  return c.time_since_big_bang(a_first * std::pow(ratio, k + 1.0));
+}
+
 std::vector<double> comoving_snapshot_times(const cosmology::Cosmology& c, double a_first,
                                             double ratio) {
   const double a_begin = c.parameters().a_begin, a_end = c.parameters().a_end;
@@ -13,9 +25,7 @@ std::vector<double> comoving_snapshot_times(const cosmology::Cosmology& c, doubl
   if (!(a_first >= a_begin * (1 - 1e-12) && a_first <= a_end * (1 + 1e-12)))
     throw InputError("Snapshots:scale_factor_first = " + std::to_string(a_first) +
                      " is outside the run's Cosmology:a_begin to a_end");
-  if (!(ratio > 1.0))
-    throw InputError("Snapshots:delta_time = " + std::to_string(ratio) +
-                     " must be > 1 in a comoving run (the ratio of successive scale factors)");
+  check_output_ratio("Snapshots:delta_time", ratio);
   std::vector<double> times;
   for (long k = 0;; ++k) {
     const double a = a_first * std::pow(ratio, double(k));

@@ -17,6 +17,14 @@ namespace sphs {
 std::vector<double> comoving_snapshot_times(const cosmology::Cosmology& c, double a_first,
                                             double ratio);
 
+// InputError "KEY = r must be > 1 ..." unless the ratio r of successive output scale
+// factors is > 1 (SWIFT's delta_time in a comoving run).
+void check_output_ratio(const std::string& key, double ratio);
+
+// The time of the output after the one at time t (itself at a_first r^k) on the
+// schedule a_first r^k (statistics of a comoving run).
+double comoving_output_after(const cosmology::Cosmology& c, double a_first, double ratio, double t);
+
 // The run's velocities v' = a^2 dx/dt of p become the peculiar velocities a dx/dt
 // = v' / a of files.
 void to_peculiar_velocities(ParticleData& p, double a);

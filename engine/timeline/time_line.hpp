@@ -77,43 +77,44 @@ class TimeLine {
   // the conservative pairs, which are halves of signed integer intervals around
   // the current time.
   double kick_first_half(integertime_t ti0, integertime_t ti1) const {
-    return comoving() ? kick_factor(ti0, ti0 + (ti1 - ti0) / 2)
-                      : 0.5 * double(ti1 - ti0) * dt_base_;
+    return comoving() ? kick_factor(ti0, midpoint(ti0, ti1)) : 0.5 * double(ti1 - ti0) * dt_base_;
   }
   double kick_second_half(integertime_t ti0, integertime_t ti1) const {
-    return comoving() ? kick_factor(ti0 + (ti1 - ti0) / 2, ti1)
-                      : 0.5 * double(ti1 - ti0) * dt_base_;
+    return comoving() ? kick_factor(midpoint(ti0, ti1), ti1) : 0.5 * double(ti1 - ti0) * dt_base_;
   }
   // The gas's kicks and predictions: the hydrodynamic rates with the hydro kick
   // (comoving, gamma = 5/3: integral dt/a^2, the drift's, for v' and A alike), the
-  // other accelerations with the gravity kick (docs/cosmology.md "Comoving
+  // other accelerations with the gravity kick above (docs/cosmology.md "Comoving
   // hydrodynamics"). One length each outside a comoving run.
   KickFactors opening_kick(integertime_t ti0, integertime_t ti1) const {
-    if (!comoving()) return KickFactors::same(kick_first_half(ti0, ti1));
-    const integertime_t mid = ti0 + (ti1 - ti0) / 2;
-    return {integral(cosmology::Integral::hydro_kick, ti0, mid), kick_factor(ti0, mid)};
+    const double gravity = kick_first_half(ti0, ti1);
+    if (!comoving()) return KickFactors::same(gravity);
+    return {hydro_kick(ti0, midpoint(ti0, ti1)), gravity};
   }
   KickFactors closing_kick(integertime_t ti0, integertime_t ti1) const {
-    if (!comoving()) return KickFactors::same(kick_second_half(ti0, ti1));
-    const integertime_t mid = ti0 + (ti1 - ti0) / 2;
-    return {integral(cosmology::Integral::hydro_kick, mid, ti1), kick_factor(mid, ti1)};
+    const double gravity = kick_second_half(ti0, ti1);
+    if (!comoving()) return KickFactors::same(gravity);
+    return {hydro_kick(midpoint(ti0, ti1), ti1), gravity};
   }
   KickFactors prediction(integertime_t ti0, integertime_t ti1) const {
     if (!comoving()) return KickFactors::same(drift_factor(ti0, ti1));
-    return {integral(cosmology::Integral::hydro_kick, ti0, ti1), kick_factor(ti0, ti1)};
+    return {hydro_kick(ti0, ti1), kick_factor(ti0, ti1)};
   }
   KickFactors opening_kick_excess_factors(integertime_t ti_begin, integertime_t end_old,
                                           integertime_t end_new) const {
-    if (!comoving()) return KickFactors::same(opening_kick_excess(ti_begin, end_old, end_new));
-    const KickFactors a = opening_kick(ti_begin, end_old), b = opening_kick(ti_begin, end_new);
-    return {a.hydro - b.hydro, a.gravity - b.gravity};
+    const double gravity = opening_kick_excess(ti_begin, end_old, end_new);
+    if (!comoving()) return KickFactors::same(gravity);
+    return {hydro_kick(ti_begin, midpoint(ti_begin, end_old)) -
+                hydro_kick(ti_begin, midpoint(ti_begin, end_new)),
+            gravity};
   }
   // Comoving gas: a hydrodynamic time step (Courant, acceleration) in the primed
-  // variables is a step of integral dt/a^2; as a time, a^2 times it at ti.
-  double hydro_step_as_time(double step, integertime_t ti) const {
-    if (!comoving()) return step;
+  // variables is a step of integral dt/a^2; times this factor (a^2 at ti, else 1) it
+  // is a time.
+  double hydro_time_scale(integertime_t ti) const {
+    if (!comoving()) return 1.0;
     const double a = scale_factor(ti);
-    return a * a * step;
+    return a * a;
   }
   // a^2 H(a) at ti: the Hubble flow in the primed velocities (0 outside a comoving run).
   double hubble_flow(integertime_t ti) const {
@@ -141,6 +142,13 @@ class TimeLine {
   void check_mapping(StateReader& in) const;
 
  private:
+  // The integer midpoint at which KDK splits a step's kicks.
+  static integertime_t midpoint(integertime_t ti0, integertime_t ti1) {
+    return ti0 + (ti1 - ti0) / 2;
+  }
+  double hydro_kick(integertime_t ti0, integertime_t ti1) const {
+    return integral(cosmology::Integral::hydro_kick, ti0, ti1);
+  }
   double integral(cosmology::Integral q, integertime_t ti0, integertime_t ti1) const {
     return cosmology_->factor(q, log_a_begin_ + ti0 * dt_base_, log_a_begin_ + ti1 * dt_base_);
   }

@@ -11,8 +11,9 @@
 
 namespace sphs::scene_support {
 
-inline double internal_unit(const SceneParameters& p, const char* key) {
-  return p.is_set("InternalUnitSystem", key) ? p.get_double("InternalUnitSystem", key) : 1.0;
+// EoS:gamma (5/3 when unset, the schema's default).
+inline double adiabatic_index(const SceneParameters& p) {
+  return p.is_set("EoS", "gamma") ? p.get_double("EoS", "gamma") : 5.0 / 3.0;
 }
 
 // The Cosmology section of a comoving scene, or one line naming what is wrong.
@@ -35,7 +36,7 @@ inline double internal_hubble_constant(const SceneParameters& p, double h) {
 
 // u' of an ideal gas at temperature T (K) with mean molecular weight mu at scale factor a.
 inline double comoving_internal_energy_at(const SceneParameters& p, double T, double mu, double a) {
-  const double gamma = p.is_set("EoS", "gamma") ? p.get_double("EoS", "gamma") : 5.0 / 3.0;
+  const double gamma = adiabatic_index(p);
   const double v = internal_unit(p, "UnitVelocity_in_cgs");
   const double m = internal_unit(p, "UnitMass_in_cgs");
   const double u = cosmology::internal_energy_from_temperature(

@@ -20,18 +20,20 @@
 
 namespace sphs::scene_support {
 
-// G in internal units, G_cgs M_u T_u^2 / L_u^3 with T_u = L_u / V_u. Unset unit keys
-// are 1 (the schema's defaults: cgs). The scenes read it so that a system built
-// to be in equilibrium is in equilibrium for the G the gravity solver uses, in
-// any unit system; the examples' params.yml choose UnitMass_in_cgs = 1 / G_cgs
-// (length 1 cm, velocity 1 cm/s), which makes G = 1.
+// An InternalUnitSystem key in cgs; unset keys are 1 (the schema's defaults: cgs),
+// also for callers that bypass the schema, such as tests.
+inline double internal_unit(const SceneParameters& p, const char* key) {
+  return p.is_set("InternalUnitSystem", key) ? p.get_double("InternalUnitSystem", key) : 1.0;
+}
+
+// G in internal units, G_cgs M_u T_u^2 / L_u^3 with T_u = L_u / V_u. The scenes read it so that a
+// system built to be in equilibrium is in equilibrium for the G the gravity solver uses, in any
+// unit system; the examples' params.yml choose UnitMass_in_cgs = 1 / G_cgs (length 1 cm, velocity 1
+// cm/s), which makes G = 1.
 inline double newton_G_internal(const SceneParameters& p) {
-  auto unit = [&](const char* key) {
-    return p.is_set("InternalUnitSystem", key) ? p.get_double("InternalUnitSystem", key) : 1.0;
-  };
-  const double mass = unit("UnitMass_in_cgs");
-  const double length = unit("UnitLength_in_cgs");
-  const double velocity = unit("UnitVelocity_in_cgs");
+  const double mass = internal_unit(p, "UnitMass_in_cgs");
+  const double length = internal_unit(p, "UnitLength_in_cgs");
+  const double velocity = internal_unit(p, "UnitVelocity_in_cgs");
   return cgs::newton_G * mass / (length * velocity * velocity);
 }
 

@@ -49,7 +49,7 @@ InitialConditions generate_zeldovich(const SceneParameters& p) {
 
   const double T = p.get_double("Scene", "initial_temperature");
   const double X = p.get_double("Scene", "hydrogen_mass_fraction");
-  const double gamma = p.is_set("EoS", "gamma") ? p.get_double("EoS", "gamma") : 5.0 / 3.0;
+  const double gamma = adiabatic_index(p);
   const double u_comoving = comoving_internal_energy_at(p, T, 4.0 / (1.0 + 3.0 * X), a);
 
   InitialConditions ic;

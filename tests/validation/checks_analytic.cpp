@@ -120,6 +120,8 @@ void check_sedov(const Options& o) {
   // The same mean for v_r and P, in units of the post-shock values v_s and P_s.
   const auto& rho = s.field("Density");
   const auto& P = s.field("Pressure");
+  // Strong-shock Rankine-Hugoniot values behind the front (physics.md 8.2): gas speed
+  // v_s = 2 U/(gamma + 1) and P_s = 2 rho0 U^2/(gamma + 1) = (gamma + 1) rho0 v_s^2 / 2.
   const double v_shock = 2.0 * v_half, P_shock = 0.5 * (gamma + 1.0) * rho0 * v_shock * v_shock;
   double l1_profile = 0.0, l1_v = 0.0, l1_P = 0.0, kinetic = 0.0;
   std::size_t inside = 0;
@@ -179,6 +181,7 @@ void check_noh(const Options& o) {
     inside += 1.0;
   }
   const double rho_s = noh.post_shock_density();
+  // Noh (1987): the shocked gas is at rest with e = v0^2/2, so P_s = (gamma - 1) rho_s v0^2/2.
   const double P_s = 0.5 * (noh.gamma - 1.0) * rho_s * noh.speed * noh.speed;
   report("L1_density", l1_rho / (rho_s * inside), limit(o, "l1-density", NAN));
   report("L1_velocity", l1_v / (noh.speed * inside), limit(o, "l1-velocity", NAN));

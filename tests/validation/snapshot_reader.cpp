@@ -114,13 +114,18 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
     s.scale_factor = value("Scale-factor");
     const double a0 = value("a_beg"), H0 = value("H0 [internal units]");
     const double Om = value("Omega_m"), OL = value("Omega_lambda"), Or = value("Omega_r"),
-                 Ok = value("Omega_k");
+                 Ok = value("Omega_k"), w0 = value("w_0"), wa = value("w_a");
     H5Gclose(c);
-    // integral da / (a^3 H) = integral dln a / (a^2 H), Simpson in ln a (w = -1).
+    // integral da / (a^3 H) = integral dln a / (a^2 H), Simpson in ln a, with E(a) of
+    // docs/cosmology.md "Background" (CPL dark energy, Linder 2003) written out here
+    // rather than taken from physics/cosmology: the checker stays independent of the
+    // code it checks.
     auto f = [&](double x) {
       const double a = std::exp(x);
-      return 1.0 /
-             (a * a * H0 * std::sqrt(Or / (a * a * a * a) + Om / (a * a * a) + Ok / (a * a) + OL));
+      const double dark =
+          OL * std::pow(a, -3.0 * (1.0 + w0 + wa)) * std::exp(-3.0 * wa * (1.0 - a));
+      return 1.0 / (a * a * H0 *
+                    std::sqrt(Or / (a * a * a * a) + Om / (a * a * a) + Ok / (a * a) + dark));
     };
     const int n = 4000;
     const double x0 = std::log(a0), h = (std::log(s.scale_factor) - x0) / n;

@@ -164,19 +164,17 @@ class HydroModule final : public HydroModuleBase {
 
   void limit_time_steps(ParticleData& p, ParticleRange r, const PassState& pass) override {
     const double criterion = core_.settings.time.acceleration_criterion;
-    const TimeLine& tl = core_.time_line;
+    // Steps of the primed variables (comoving: of integral dt/a^2) as times.
+    const double scale = core_.time_line.hydro_time_scale(pass.now);
     double* dt = p.column(Field::time_step);
     for (std::size_t i = r.begin; i < r.end; ++i) {
       if (!pass.is_active(p, i)) continue;
       double a2 = 0.0;
       for (int d = 0; d < Dim; ++d)
         a2 += p.at(Field::acceleration, i, d) * p.at(Field::acceleration, i, d);
-      // Steps of the primed variables (comoving: of integral dt/a^2) as times.
-      lower_time_step(dt[i], tl.hydro_step_as_time(double(scheme_.timestep(p, i)), pass.now));
-      lower_time_step(dt[i],
-                      tl.hydro_step_as_time(acceleration_timestep(p.at(Field::smoothing_length, i),
-                                                                  std::sqrt(a2), criterion),
-                                            pass.now));
+      lower_time_step(dt[i], scale * double(scheme_.timestep(p, i)));
+      lower_time_step(dt[i], scale * acceleration_timestep(p.at(Field::smoothing_length, i),
+                                                           std::sqrt(a2), criterion));
     }
   }
 

@@ -302,7 +302,8 @@ class SphsScheme : public hydro::ComovingExpansion {
     const double Hi = v.H[i], Hj = v.H[j];
     // K_ij = r_hat . grad_i Wbar_ij = (dW/dr(H_i) + dW/dr(H_j))/2 < 0, symmetric (3.5, 6.5).
     const double dWi = r < Hi ? kernel_dW_dr<Dim, K>(r, Hi) : 0.0;
-    const double K_ij = 0.5 * (dWi + (r < Hj ? kernel_dW_dr<Dim, K>(r, Hj) : 0.0));
+    const double dWj = r < Hj ? kernel_dW_dr<Dim, K>(r, Hj) : 0.0;
+    const double K_ij = 0.5 * (dWi + dWj);
     double vij[3] = {0.0, 0.0, 0.0};
     double w = 0.0, v2 = 0.0;
     for (int d = 0; d < Dim; ++d) {
@@ -339,7 +340,6 @@ class SphsScheme : public hydro::ComovingExpansion {
     if (force_ == PressureForce::grad_h || force_ == PressureForce::blended) {
       // f_ij: number-based (grad_h, 1 - psi_i/m_j) or f_i = 1/Omega_i (blended); either
       // way the work on i is the adiabatic compression of the density rho_i.
-      const double dWj = r < Hj ? kernel_dW_dr<Dim, K>(r, Hj) : 0.0;
       const bool psi = force_ == PressureForce::grad_h;
       const double fij = psi ? 1.0 - v.f_gradh[i] / mj : v.f_gradh[i];
       const double fji = psi ? 1.0 - v.f_gradh[j] / v.m[i] : v.f_gradh[j];
