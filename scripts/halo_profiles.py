@@ -4,6 +4,9 @@ halo centre, R_200 and M_200, and spherically averaged profiles.
 Working units (physical, not comoving): Mpc, M_sun, km/s; specific energies in
 cm^2 s^-2, temperatures in K. Lengths carry no h (SWIFT's and sphs's convention,
 docs/cosmology.md "Background").
+
+Also the Python home of the cgs constants and of the stored-to-physical conversion
+(read_units, physical) for the other scripts, examples and tests that need them.
 """
 from dataclasses import dataclass
 
@@ -14,7 +17,8 @@ import numpy as np
 NEWTON_G = 6.67430e-8
 BOLTZMANN_K = 1.380649e-16
 HYDROGEN_MASS = 1.00782503223 * 1.66053906660e-24
-MSUN = 1.3271244e26 / NEWTON_G
+GM_SUN = 1.3271244e26  # nominal solar mass parameter, cm^3 s^-2 (IAU 2015 B3)
+MSUN = GM_SUN / NEWTON_G
 MPC = 648000.0 / np.pi * 1.495978707e13 * 1e6
 KM_S = 1e5
 KEV = 1.602176634e-9
@@ -41,7 +45,6 @@ class Species:
 class Snapshot:
     path: str
     a: float
-    z: float
     box: np.ndarray  # physical Mpc, a BoxSize
     periodic: bool
     cosmology: dict  # h, Omega_m, Omega_b, Omega_cdm, Omega_lambda, Omega_r, w_0, w_a
@@ -49,6 +52,10 @@ class Snapshot:
     hydrogen_fraction: float  # /HydroScheme's, or None
     dm: Species
     gas: Species  # None in a dark-matter-only run
+
+    @property
+    def z(self):
+        return 1.0 / self.a - 1.0
 
 
 def scalar(attrs, key, default=None):
@@ -152,7 +159,7 @@ def read_snapshot(path):
         if "PartType0" in f and "Coordinates" in f["PartType0"] and \
                 f["PartType0/Coordinates"].shape[0] > 0:
             gas = read_species(f["PartType0"], units, a, cosmo["h"], box, table[0], True)
-        return Snapshot(str(path), a, 1.0 / a - 1.0, box, periodic, cosmo,
+        return Snapshot(str(path), a, box, periodic, cosmo,
                         scalar(hydro, "Adiabatic index", 5.0 / 3.0),
                         scalar(hydro, "Hydrogen mass fraction", 0.0) or None,
                         dm, gas)
@@ -181,9 +188,9 @@ def mean_molecular_weight(X):
     return 4.0 / (8.0 - 5.0 * (1.0 - X))
 
 
-def temperature(u, gamma, X):
-    """T = (gamma - 1) u mu m_H / k_B in K, u in cm^2 s^-2."""
-    return (gamma - 1.0) * u * mean_molecular_weight(X) * HYDROGEN_MASS / BOLTZMANN_K
+def temperature(u, gamma, mu):
+    """T = (gamma - 1) u mu m_H / k_B in K, u in cm^2 s^-2, mu the mean molecular weight."""
+    return (gamma - 1.0) * u * mu * HYDROGEN_MASS / BOLTZMANN_K
 
 
 def electron_density(rho, X):
@@ -363,7 +370,7 @@ def profiles(snap, centre, v_centre, edges, X):
         d, w = relative(snap, snap.gas, centre, v_centre)
         gas = species_profile(d, w, snap.gas.m, edges)
         out.update({f"{k}_gas": v for k, v in gas.items()})
-        T = temperature(snap.gas.u, snap.gamma, X)
+        T = temperature(snap.gas.u, snap.gamma, mean_molecular_weight(X))
         (mass_T,) = shell_sums(np.sqrt((d**2).sum(1)), [snap.gas.m * T], edges)
         out.update(gas_columns(gas, mass_T, dm, X))
         total = total + gas["mass_inside"]
@@ -404,14 +411,14 @@ def gas_inside(snap, centre, v_centre, r200, m200, X):
     physical internal energy."""
     m, w, mask = within(snap, snap.gas, centre, v_centre, r200)
     u = snap.gas.u[mask]
+    T = temperature(u, snap.gamma, mean_molecular_weight(X))
     c = snap.cosmology
     f_gas = m.sum() / m200
     e_kin = 0.5 * (m * (w**2).sum(1)).sum() * KM_S**2
     return {"N_gas": int(mask.sum()), "M_gas": float(m.sum()), "f_gas": f_gas,
             "f_gas_over_universal": f_gas / (c["Omega_b"] / c["Omega_m"]) if c["Omega_b"] > 0
             else float("nan"),
-            "T_mass_weighted": float((m * temperature(u, snap.gamma, X)).sum() / m.sum())
-            if len(m) else float("nan"),
+            "T_mass_weighted": float((m * T).sum() / m.sum()) if len(m) else float("nan"),
             "kinetic_over_thermal": e_kin / (m * u).sum() if len(m) else float("nan")}
 
 

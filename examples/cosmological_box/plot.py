@@ -54,12 +54,13 @@ def power_spectrum(delta, L):
 
 files = sa.pick_snapshots(args.snapshot)
 fig, ax = plt.subplots(1, 2, figsize=(11, 4.6))
-for path in files:
+scale_factors = []
+for path in files:  # a, L, x stay those of the last snapshot
     a, L, x = read(path)
+    scale_factors.append(a)
     n = 2 * round(len(x) ** (1 / 3))
     k, p = power_spectrum(cic_density(x, L, n), L)
     ax[1].loglog(k, p / a**2, label=f"a = {a:.3g}")
-a, L, x = read(files[-1])
 image, _, _ = np.histogram2d(x[:, 0], x[:, 1], bins=128, range=[[0, L], [0, L]])
 ax[0].imshow(np.log10(1 + image.T), origin="lower", extent=[0, L, 0, L], cmap="magma")
 ax[0].set_title(f"projected dark matter, a = {a:.3g} (z = {1 / a - 1:.3g})")
@@ -71,4 +72,4 @@ ax[1].set_title("power spectrum over linear growth (EdS: D = a)")
 ax[1].legend(fontsize=8)
 fig.tight_layout()
 fig.savefig(args.output, dpi=120)
-print(f"wrote {args.output} ({len(files)} snapshots, a = {read(files[0])[0]:.3g} to {a:.3g})")
+print(f"wrote {args.output} ({len(files)} snapshots, a = {scale_factors[0]:.3g} to {a:.3g})")

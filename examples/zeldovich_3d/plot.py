@@ -10,13 +10,17 @@ error in units of the mean density) and the same relative to mean |rho_exact/rho
 """
 import argparse
 import glob
+import os
 import sys
 
 import h5py
 import numpy as np
 
-K_B = 1.380649e-16
-M_H = 1.00782503223 * 1.66053906660e-24
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "common"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+import halo_profiles as hp  # noqa: E402  (cgs constants, SWIFT's unit attributes to physical)
+import sphs_analysis as sa  # noqa: E402
 
 
 def lagrangian(x, growth, k, L):
@@ -28,32 +32,28 @@ def lagrangian(x, growth, k, L):
 
 
 def analyse(path):
+    params = sa.snapshot_parameters(path)
+
+    def par(key, default):
+        return float(params.get(key, default))
+
+    z_c = par("Scene:caustic_redshift", 1.0)
+    a_begin = par("Cosmology:a_begin", 0.00990099)
+    T_i = par("Scene:initial_temperature", 100.0)
+    X = par("Scene:hydrogen_mass_fraction", 0.76)
+    gamma = par("EoS:gamma", 5.0 / 3.0)
+    h = par("Cosmology:h", 1.0)
     with h5py.File(path, "r") as f:
         header = f["Header"].attrs
-        params = f["Parameters"].attrs
-        units = f["Units"].attrs
-        a = float(header["Scale-factor"][0])
-        L = float(header["BoxSize"][0])
+        units = hp.read_units(f)
+        a = hp.scalar(header, "Scale-factor")
+        L = hp.scalar(header, "BoxSize")
         gas = f["PartType0"]
         x = gas["Coordinates"][:, 0]
         v = gas["Velocities"][:, 0]
         rho = gas["Densities"][:]
-        u = gas["InternalEnergies"][:]
+        u = hp.physical(gas["InternalEnergies"], units, a, h)  # cm^2 s^-2, physical
         m = gas["Masses"][:]
-
-        def par(key, default):
-            value = params.get(key)
-            return float(value.decode() if isinstance(value, bytes) else value) if value is not None else default
-
-        z_c = par("Scene:caustic_redshift", 1.0)
-        a_begin = par("Cosmology:a_begin", 0.00990099)
-        T_i = par("Scene:initial_temperature", 100.0)
-        X = par("Scene:hydrogen_mass_fraction", 0.76)
-        gamma = par("EoS:gamma", 5.0 / 3.0)
-        h = par("Cosmology:h", 1.0)
-        v_unit = float(units["Unit velocity in cgs (U_V)"][0]) if "Unit velocity in cgs (U_V)" in units else \
-            float(units["Unit length in cgs (U_L)"][0]) / float(units["Unit time in cgs (U_t)"][0])
-        l_unit = float(units["Unit length in cgs (U_L)"][0])
     z = 1.0 / a - 1.0
     growth = (1.0 + z_c) / (1.0 + z)
     k = 2.0 * np.pi / L
@@ -63,10 +63,9 @@ def analyse(path):
     delta = rho / rho_bar - 1.0
     l1 = np.mean(np.abs(delta - delta_exact))
     l1_relative = l1 / np.mean(np.abs(delta_exact))
-    H0 = 100.0 * h * 1e5 / 3.08567758149e24 * (l_unit / v_unit)  # internal units
+    H0 = 100.0 * h * hp.KM_S / hp.MPC * units["time"]  # internal units
     v_exact = -H0 * (1.0 + z_c) / np.sqrt(1.0 + z) * np.sin(k * q) / k
-    mu = 4.0 / (1.0 + 3.0 * X)
-    T = (gamma - 1.0) * u * a ** (-3.0 * (gamma - 1.0)) * v_unit**2 * mu * M_H / K_B
+    T = hp.temperature(u, gamma, 4.0 / (1.0 + 3.0 * X))  # neutral, as scene.cpp
     T_exact = T_i * (((1.0 + z) * a_begin) ** 3 * (delta_exact + 1.0)) ** (2.0 / 3.0)
     return dict(path=path, z=z, growth=growth, x=x, delta=delta, delta_exact=delta_exact,
                 v=v, v_exact=v_exact, T=T, T_exact=T_exact, l1=l1, l1_relative=l1_relative,
@@ -87,7 +86,7 @@ def main():
     for p in paths:
         try:
             r = analyse(p)
-        except (OSError, KeyError) as e:
+        except (OSError, KeyError, hp.HaloError) as e:
             sys.exit(f"plot.py: {p}: {e}")
         if r["growth"] >= 1.0:
             continue  # past the caustic: no exact solution

@@ -30,7 +30,8 @@ sphs, validate, source, scratch = sys.argv[1], sys.argv[2], Path(sys.argv[3]), P
 shutil.rmtree(scratch, ignore_errors=True)
 scratch.mkdir(parents=True)
 failures = []
-K_B, M_H = 1.380649e-16, 1.00782503223 * 1.66053906660e-24
+sys.path.insert(0, str(source / "scripts"))
+import halo_profiles  # noqa: E402  (physical values from SWIFT's attributes, T from u)
 
 
 def check(ok, what):
@@ -99,19 +100,20 @@ check(abs(exponent + 2.0) < 1e-6, "InternalEnergies carry SWIFT's a-scale expone
 check(worst_rho < 1e-12 and worst_T < 1e-12, "uniform and T proportional to a^-2 to 1e-12")
 
 # --- Santa Barbara, 2 x 16^3, a few steps
-work, r = run("santa_barbara", source / "examples/santa_barbara/params.yml", "-P",
-              "Scene:particles_per_side=16", "-P", "Gravity:mesh_side_length=32", "-P",
-              "SPH:scheme=classic", "-P", "SPH:kernel=cubic", "-P", "SPH:neighbours=48",
-              "-P", "Snapshots:scale_factor_first=0.02", "-P", "Cosmology:a_end=0.0205")
+params = source / "examples/santa_barbara/params.yml"
+sb_args = ["-P", "Scene:particles_per_side=16", "-P", "Gravity:mesh_side_length=32", "-P",
+           "SPH:scheme=classic", "-P", "SPH:kernel=cubic", "-P", "SPH:neighbours=48", "-P",
+           "Snapshots:scale_factor_first=0.02", "-P", "Cosmology:a_end=0.0205"]
+work, r = run("santa_barbara", params, *sb_args)
 check(r.returncode == 0, "Santa Barbara 2 x 16^3 runs")
 snaps = sorted((work / "output").glob("santa_barbara_*.hdf5"))
 with h5py.File(snaps[0]) as f, h5py.File(snaps[-1]) as g:
     a = f["Header"].attrs["Scale-factor"][0]
     X = 0.76
-    mu = 4.0 / (1.0 + 3.0 * X)
-    u_unit = 1e10  # (km/s)^2 in cgs
-    u = f["PartType0/InternalEnergies"][:] * a ** f["PartType0/InternalEnergies"].attrs["a-scale exponent"][0]
-    T = 2.0 / 3.0 * u * u_unit * mu * M_H / K_B
+    mu = 4.0 / (1.0 + 3.0 * X)  # neutral below 1e4 K, as examples/cosmological_box/scene.cpp
+    u = halo_profiles.physical(f["PartType0/InternalEnergies"], halo_profiles.read_units(f), a,
+                               halo_profiles.scalar(f["Cosmology"].attrs, "h"))
+    T = halo_profiles.temperature(u, 5.0 / 3.0, mu)
     m_gas0, m_dm0 = f["PartType0/Masses"][:].sum(), f["PartType1/Masses"][:].sum()
     m_gas1, m_dm1 = g["PartType0/Masses"][:].sum(), g["PartType1/Masses"][:].sum()
     n_gas, n_dm = len(f["PartType0/Masses"]), len(f["PartType1/Masses"])
@@ -129,11 +131,7 @@ check(stored_physical == 0 and abs(physical / (plain * a**-3) - 1) < 1e-12,
       "Densities are stored comoving, their physical factor includes a^-3 (SWIFT's attributes)")
 
 # --- the same run, stopped after 2 steps and continued from its checkpoint: bitwise
-sb_args = ["-P", "Scene:particles_per_side=16", "-P", "Gravity:mesh_side_length=32", "-P",
-           "SPH:scheme=classic", "-P", "SPH:kernel=cubic", "-P", "SPH:neighbours=48", "-P",
-           "Snapshots:scale_factor_first=0.02", "-P", "Cosmology:a_end=0.0205", "-P",
-           "Restarts:enable=true"]
-params = source / "examples/santa_barbara/params.yml"
+sb_args += ["-P", "Restarts:enable=true"]
 work, r = run("santa_barbara_stopped", params, *sb_args, "--steps", "2")
 # continued on one thread: the same bits as the straight run on two
 r2 = subprocess.run([sphs, "run", str(params), "--threads", "1", *sb_args, "--restart", "restart"],

@@ -20,6 +20,9 @@ from pathlib import Path
 import h5py
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+import halo_profiles  # noqa: E402  (the cgs constants)
+
 sphs, scratch = sys.argv[1], Path(sys.argv[2])
 shutil.rmtree(scratch, ignore_errors=True)
 scratch.mkdir(parents=True)
@@ -33,9 +36,9 @@ def check(ok, what):
 
 
 # Internal units Mpc, km/s, 1e10 Msun: G and H0 from the cgs constants sphs uses.
-MPC = 648000.0 / np.pi * 1.495978707e13 * 1e6
-G_CGS = 6.67430e-8
-UNIT_MASS = 1e10 * 1.3271244e26 / G_CGS
+MPC = halo_profiles.MPC
+G_CGS = halo_profiles.NEWTON_G
+UNIT_MASS = 1e10 * halo_profiles.GM_SUN / G_CGS
 G = G_CGS * UNIT_MASS / (MPC * 1e5**2)
 UNITS = f"""InternalUnitSystem:
   UnitMass_in_cgs: {UNIT_MASS}

@@ -40,6 +40,8 @@ sphs, source, scratch = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
 shutil.rmtree(scratch, ignore_errors=True)
 scratch.mkdir(parents=True)
 tool = source / "scripts" / "sphs_halo.py"
+sys.path.insert(0, str(source / "scripts"))
+import halo_profiles  # noqa: E402
 failures = []
 
 
@@ -49,9 +51,9 @@ def check(ok, what):
         failures.append(what)
 
 
-# cgs, as engine/units/physical_constants_cgs.hpp
-G, KB, MH = 6.67430e-8, 1.380649e-16, 1.00782503223 * 1.66053906660e-24
-MSUN, MPC, KEV = 1.3271244e26 / G, 648000.0 / np.pi * 1.495978707e13 * 1e6, 1.602176634e-9
+# cgs (halo_profiles's, as engine/units/physical_constants_cgs.hpp)
+G, KB, MH = halo_profiles.NEWTON_G, halo_profiles.BOLTZMANN_K, halo_profiles.HYDROGEN_MASS
+MSUN, MPC, KEV = halo_profiles.MSUN, halo_profiles.MPC, halo_profiles.KEV
 UNITS = ["-P", "InternalUnitSystem:UnitMass_in_cgs=1.98841e43",
          "-P", "InternalUnitSystem:UnitLength_in_cgs=3.08567758e24",
          "-P", "InternalUnitSystem:UnitVelocity_in_cgs=1e5"]
@@ -249,9 +251,6 @@ print(f"a = {A}, H = {H:.6g} km/s/Mpc, rho_crit = {RHO_CRIT:.5g} M_sun/Mpc^3; ha
       f"M_200 = {M200_EXPECTED:.5g} M_sun, R_200 = {R200_EXPECTED:.5g} Mpc, "
       f"sigma(ln M_200) = {SIGMA_LN_M:.3g}")
 check(abs(H_file / H - 1) < 1e-7, f"the real snapshot's H(a) {H_file:.9g} = 100 h a^-3/2 {H:.9g}")
-sys.path.insert(0, str(source / "scripts"))
-import halo_profiles  # noqa: E402
-
 with h5py.File(dm_template, "r") as f:
     c = halo_profiles.read_cosmology(f)
 check(abs(halo_profiles.hubble(A, c) / H_file - 1) < 1e-7, "halo_profiles.hubble = the file's H")

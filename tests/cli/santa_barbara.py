@@ -23,6 +23,8 @@ n, scheme = int(sys.argv[4]), sys.argv[5]
 peak = sys.argv[6] if len(sys.argv) > 6 else None
 shutil.rmtree(scratch, ignore_errors=True)
 scratch.mkdir(parents=True)
+# params.yml's softenings at 32^3 scaled to N^3, as bench/cosmology/santa_barbara.sh: comoving
+# 1/25 of the mean separation 64/N Mpc, the physical cap 0.021 Mpc x 32/N.
 soft, phys = 64.0 / n / 25.0, 0.021 * 32.0 / n
 args = ["-P", f"Scene:particles_per_side={n}", "-P", f"Gravity:mesh_side_length={2 * n}",
         "-P", f"Gravity:comoving_DM_softening={soft}", "-P", f"Gravity:comoving_baryon_softening={soft}",

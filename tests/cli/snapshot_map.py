@@ -36,6 +36,7 @@ T_END = 0.02
 base = ["-P", f"Scene:particles_per_side={SIDE}", "-P", f"TimeIntegration:time_end={T_END}",
         "-P", "Snapshots:delta_time=0.01", "-P", "Statistics:delta_time=0.01",
         "--threads", "2"]
+map_on = base + ["-P", "Snapshots:map=true"]
 failures = []
 
 
@@ -49,6 +50,14 @@ def sphs_cmd(folder, args, env=None):
     folder.mkdir(parents=True, exist_ok=True)
     return subprocess.run([sphs] + args, cwd=folder, capture_output=True, text=True,
                           timeout=600, env=env)
+
+
+def broken(module):
+    """An environment in which `import module` raises ImportError('MODULE is broken here')."""
+    fake = scratch / f"fake_{module}"
+    fake.mkdir()
+    (fake / f"{module}.py").write_text(f"raise ImportError('{module} is broken here')\n")
+    return dict(os.environ, PYTHONPATH=str(fake))
 
 
 def warnings(out):
@@ -75,7 +84,7 @@ def png_text(path):
 
 # 1. maps beside the snapshots
 run_dir = scratch / "map"
-out = sphs_cmd(run_dir, ["run", params] + base + ["-P", "Snapshots:map=true"])
+out = sphs_cmd(run_dir, ["run", params] + map_on)
 check(out.returncode == 0, f"sphs run with Snapshots:map=true exits 0 ({out.returncode})")
 if out.returncode != 0:
     sys.exit(f"{out.stdout}\n{out.stderr}")
@@ -130,29 +139,19 @@ check(out.returncode == 0 and not list((off_dir / "output").glob("*.png")),
       "no PNG without Snapshots:map")
 
 # 3. matplotlib that does not import
-fake = scratch / "fake_matplotlib"
-fake.mkdir()
-(fake / "matplotlib.py").write_text("raise ImportError('matplotlib is broken here')\n")
-env = dict(os.environ, PYTHONPATH=str(fake))
-out = sphs_cmd(scratch / "no_matplotlib", ["check", params] + base + ["-P", "Snapshots:map=true"],
-               env=env)
+env = broken("matplotlib")
+out = sphs_cmd(scratch / "no_matplotlib", ["check", params] + map_on, env=env)
 w = warnings(out)
 check(out.returncode == 0 and len(w) == 1 and "matplotlib is broken here" in w[0],
       f"sphs check: exit 0 and one warning line ({out.returncode}, {w})")
-out = sphs_cmd(scratch / "no_matplotlib", ["run", params] + base + ["-P", "Snapshots:map=true"],
-               env=env)
+out = sphs_cmd(scratch / "no_matplotlib", ["run", params] + map_on, env=env)
 w = warnings(out)
 check(out.returncode == 0, f"sphs run without matplotlib exits 0 ({out.returncode})")
 check(len(w) == 1 and "matplotlib is broken here" in w[0], f"one warning line ({w})")
 check(not list((scratch / "no_matplotlib" / "output").glob("*.png")), "no PNG")
 
 # 4. the script fails at the first snapshot
-fake = scratch / "fake_h5py"
-fake.mkdir()
-(fake / "h5py.py").write_text("raise ImportError('h5py is broken here')\n")
-env = dict(os.environ, PYTHONPATH=str(fake))
-out = sphs_cmd(scratch / "no_h5py", ["run", params] + base + ["-P", "Snapshots:map=true"],
-               env=env)
+out = sphs_cmd(scratch / "no_h5py", ["run", params] + map_on, env=broken("h5py"))
 w = warnings(out)
 n_snaps = len(list((scratch / "no_h5py" / "output").glob("*.hdf5")))
 check(out.returncode == 0, f"sphs run with a failing map script exits 0 ({out.returncode})")

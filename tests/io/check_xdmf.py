@@ -19,12 +19,17 @@ import h5py
 KINDS = {"Float": "f", "Int": "i", "UInt": "u", "Char": "i", "UChar": "u"}
 
 
+def target(item):
+    """(file name, dataset path) of a DataItem's FILE:/PATH text."""
+    return item.text.strip().split(":", 1)
+
+
 def check_item(item, folder, n_rows, f_name, f):
     """Problems of one DataItem (an empty list when ParaView can read it)."""
     errors = []
     if item.get("Format") != "HDF":
         return [f"DataItem {item.text}: Format {item.get('Format')}, not HDF"]
-    file_name, path = item.text.strip().split(":", 1)
+    file_name, path = target(item)
     if file_name != f_name or not os.path.exists(os.path.join(folder, file_name)):
         return [f"{item.text.strip()}: names {file_name}, not the snapshot {f_name} beside it"]
     if path not in f or not isinstance(f[path], h5py.Dataset):
@@ -42,11 +47,11 @@ def check_item(item, folder, n_rows, f_name, f):
 
 
 def check_grid(grid, folder, f_name, f, header):
-    """Problems of one particle group's grid; the datasets it reaches."""
+    """Problems of one particle group's grid."""
     name = grid.get("Name")
     errors, reached = [], []
     if name not in f or not name.startswith("PartType"):
-        return [f"grid {name}: no such particle group in {f_name}"], reached
+        return [f"grid {name}: no such particle group in {f_name}"]
     n = int(header.attrs["NumPart_ThisFile"][int(name[len("PartType"):])])
     topology = grid.find("Topology")
     if topology is None or topology.get("TopologyType") != "Polyvertex":
@@ -61,7 +66,7 @@ def check_grid(grid, folder, f_name, f, header):
     if geometry is None or geometry.get("GeometryType") != "XYZ":
         errors.append(f"{name}: no XYZ Geometry")
     elif geometry.find("DataItem") is None or \
-            geometry.find("DataItem").text.strip().split(":", 1)[1] != f"/{name}/Coordinates":
+            target(geometry.find("DataItem"))[1] != f"/{name}/Coordinates":
         errors.append(f"{name}: the Geometry is not /{name}/Coordinates")
     for attribute in grid.findall("Attribute"):
         item = attribute.find("DataItem")
@@ -74,11 +79,11 @@ def check_grid(grid, folder, f_name, f, header):
         problems = check_item(item, folder, n, f_name, f)
         errors += problems
         if not problems:
-            reached.append(f[item.text.strip().split(":", 1)[1]].id)
+            reached.append(f[target(item)[1]].id)
     for key, d in f[name].items():
         if isinstance(d, h5py.Dataset) and not any(d.id == r for r in reached):
             errors.append(f"/{name}/{key} is not in the XDMF file (ParaView would not show it)")
-    return errors, reached
+    return errors
 
 
 def check(xmf):
@@ -92,7 +97,7 @@ def check(xmf):
     if not items:
         return errors + ["no DataItem"], 0
     folder = os.path.dirname(xmf)
-    f_name = items[0].text.strip().split(":", 1)[0]
+    f_name = target(items[0])[0]
     with h5py.File(os.path.join(folder, f_name), "r") as f:
         header = f["Header"]
         counts = header.attrs["NumPart_ThisFile"]
@@ -100,7 +105,7 @@ def check(xmf):
         if {g.get("Name") for g in grids} != expected or len(grids) != len(expected):
             errors.append(f"grids {[g.get('Name') for g in grids]}, groups {sorted(expected)}")
         for grid in grids:
-            errors += check_grid(grid, folder, f_name, f, header)[0]
+            errors += check_grid(grid, folder, f_name, f, header)
     return errors, len(items)
 
 

@@ -21,8 +21,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import check_xdmf  # noqa: E402
 
-SPHS, WORK, REPO = (str(Path(a).resolve()) for a in sys.argv[1:4])
-WORK, REPO = Path(WORK), Path(REPO)
+SPHS, WORK, REPO = (Path(a).resolve() for a in sys.argv[1:4])
 GAS = {"Coordinates", "Velocities", "Masses", "ParticleIDs", "SmoothingLength",
        "SmoothingLengths", "InternalEnergy", "Density", "Pressure", "Entropy", "TimeBin"}
 GRAVITY = {"Potential", "GravitationalAcceleration"}
