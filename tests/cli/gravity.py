@@ -7,6 +7,7 @@
    GravitationalAcceleration for /PartType1, the first one those of the initial
    conditions (a = -G M r / R^3 inside a uniform sphere, to the sampling noise),
    statistics.txt has E_pot < 0 and E_tot conserved to 1% while the sphere falls in;
+   the last statistics line and snapshot are those of a longer run at the same time;
 3. a restart continues bitwise;
 4. bad input gets one line naming the key: a periodic box without
    Gravity:mesh_side_length, an odd mesh, an expansion order out of range.
@@ -65,7 +66,7 @@ def write_ic(path):
     return pos
 
 
-def params(folder, gravity=True, periodic=False, extra="", time_end=0.6):
+def params(folder, gravity=True, periodic=False, extra="", time_end=0.6, time_bins=None):
     grav = f"""Gravity:
   eta: 0.025
   MAC: adaptive
@@ -79,7 +80,7 @@ def params(folder, gravity=True, periodic=False, extra="", time_end=0.6):
 TimeIntegration:
   time_end: {time_end}
   dt_max: 0.01
-Snapshots:
+{f"  time_bins: {time_bins}" + chr(10) if time_bins else ""}Snapshots:
   basename: snap
   delta_time: 0.3
   subdir: output
@@ -149,6 +150,29 @@ if stats.ndim == 2 and stats.shape[0] > 10:
     expected = 0.6 * (1 / np.cos(lo) ** 2 - 1)
     check(abs(stats[-1, 1] / expected - 1) < 0.15,
           f"the sphere falls as the homologous collapse: E_kin {stats[-1, 1]} vs {expected}")
+
+# 2b. The last output is the synchronised state: a run's final statistics line and
+# snapshot are those a longer run writes at that time (steps dt_max / 2^k in both, so
+# both take the same steps and every step ends at t = 0.3).
+ends = {}
+for time_end in (0.3, 0.4):
+    folder = scratch / f"end_{time_end}"
+    folder.mkdir()
+    p = run(["run", str(params(folder, time_end=time_end, time_bins="dt_max"))], folder)
+    check(p.returncode == 0, f"run to {time_end}: {p.stderr.strip()[-300:]}")
+    ends[time_end] = folder
+if all((f / "statistics.txt").exists() for f in ends.values()):
+    short, long = (np.loadtxt(ends[t] / "statistics.txt") for t in (0.3, 0.4))
+    at = np.flatnonzero(np.isclose(long[:, 0], short[-1, 0], rtol=1e-12, atol=0))
+    # To round-off: a closed step against an opened one less its opening kick.
+    check(at.size == 1 and np.allclose(long[at[0], 1:], short[-1, 1:], rtol=1e-10, atol=0),
+          f"final statistics line as a longer run's: {short[-1, 1:5]} vs "
+          f"{long[at, 1:5] if at.size else 'none'}")
+    with h5py.File(ends[0.3] / "output/snap_0001.hdf5", "r") as a, \
+         h5py.File(ends[0.4] / "output/snap_0001.hdf5", "r") as b:
+        same = np.array_equal(a["PartType1/Velocities"][:], b["PartType1/Velocities"][:])
+        check(same and a["Header"].attrs["Time"] == b["Header"].attrs["Time"],
+              "final snapshot's velocities as a longer run's at the same time")
 
 # 3. Restart bitwise.
 folder = scratch / "restart"

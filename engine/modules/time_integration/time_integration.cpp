@@ -164,6 +164,15 @@ void TimeIntegrationModule::kick2_cell(std::size_t t) {
     if (dynamics_[index_of(s)] && !c.range(s).empty())
       dynamics_[index_of(s)]->close_steps((*core_.pass.particles)[s], c.range(s), core_.pass);
   for (Module* m : modules_) m->close_kicks(t, core_.pass);
+  // The last pass opens no step: the closed ones become [now, now], so that what reads a
+  // particle's step afterwards (the velocity synchronisation of statistics and snapshots)
+  // sees a synchronised particle rather than one half a step behind.
+  if (core_.pass.kind == PassKind::final_step)
+    for (Species s : all_species()) {
+      ParticleData& p = (*core_.pass.particles)[s];
+      for (std::size_t i = c.range(s).begin; i < c.range(s).end; ++i)
+        if (p.ti_end()[i] == core_.pass.now) p.ti_begin()[i] = core_.pass.now;
+    }
 }
 
 void TimeIntegrationModule::timestep_cell(std::size_t t) {
