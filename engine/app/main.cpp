@@ -22,6 +22,7 @@
 #include "core/error.hpp"
 #include "log/version.hpp"
 #include "mpi/communicator.hpp"
+#include "mpi/decomposition.hpp"
 #include "params/parameters.hpp"
 #include "params/schema_defaults.hpp"
 #include "params/schema_docs.hpp"
@@ -101,9 +102,9 @@ int dispatch(CLI::App& app, const Commands& c, CommandLine& cl,
         " processes; run it as one process (threads: --threads N), and see how the cells "
         "would be shared with sphs decompose PARAMS --ranks " +
         std::to_string(world.size()));
+  cl.options.overrides = cl.overrides;
   if (c.decompose->parsed()) {
     cl.decompose.run = cl.options;
-    cl.decompose.run.overrides = cl.overrides;
     return sphs::command_decompose(cl.params_file, cl.decompose, world);
   }
   if (check->parsed() && cl.params_file.empty() && !cl.list_parameters && !cl.print_defaults)
@@ -122,7 +123,6 @@ int dispatch(CLI::App& app, const Commands& c, CommandLine& cl,
   if (run->parsed() || check->parsed()) sphs::check_swift_flags(cl.swift, params);
   cl.options.drift_all = cl.swift.drift_all;
   if (cl.steps >= 0) cl.options.max_steps = cl.steps;
-  cl.options.overrides = cl.overrides;
   if (run->parsed() && !cl.dry_run) return sphs::command_run(params, cl.options);
   if (run->parsed()) return sphs::command_check(params, cl.options);
   if (check->parsed()) return sphs::command_check(params, cl.options);
@@ -193,7 +193,8 @@ int main(int argc, char** argv) {
   decompose
       ->add_option("--method", cl.decompose.method,
                    "sfc, metis, region or memory (default: DomainDecomposition:initial_type)")
-      ->check(CLI::IsMember({"sfc", "metis", "region", "memory"}));
+      ->check(CLI::IsMember(std::vector<std::string>(sphs::mpi::method_names.begin(),
+                                                     sphs::mpi::method_names.end())));
   decompose->add_option("-o,--output", cl.decompose.output_file,
                         "also write the per-rank table to FILE");
 

@@ -48,7 +48,12 @@ void SafeFile::commit() {
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
   SafeFile file(path);
   {
-    std::ofstream out(file.temp_path());
+    std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
+    if (!out) {
+      const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+      throw InputError("output folder " + folder.string() + ": cannot create " +
+                       file.temp_path().string());
+    }
     out << text;
     out.close();
     if (!out) throw RunError("writing " + path.string() + " failed (disk full or I/O error?)");

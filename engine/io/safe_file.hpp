@@ -28,8 +28,9 @@ class SafeFile {
   bool committed_ = false;
 };
 
-// `text` as the whole file `path`, through a SafeFile, checked after closing: a full disk
-// is a RunError, never a silently truncated file.
+// `text` as the whole file `path`, through a SafeFile: a temporary that cannot be created
+// is an InputError naming the folder; checked after closing, a full disk is a RunError,
+// never a silently truncated file.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
 // Creates `folder` (and parents) if needed; InputError naming it if impossible

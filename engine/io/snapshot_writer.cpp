@@ -3,7 +3,6 @@
 
 #include <array>
 #include <cstdio>
-#include <fstream>
 #include <span>
 #include <string>
 #include <vector>
@@ -273,20 +272,6 @@ class Writer {
   std::vector<io::XdmfGroup> groups_;
 };
 
-void write_text_safely(const std::filesystem::path& path, const std::string& text) {
-  io::SafeFile out(path);
-  {
-    std::ofstream f(out.temp_path(), std::ios::binary | std::ios::trunc);
-    if (!f)
-      throw InputError("output folder " + path.parent_path().string() + ": cannot create " +
-                       out.temp_path().string());
-    f << text;
-    f.close();
-    if (!f) throw RunError("writing " + path.string() + " failed (disk full or I/O error?)");
-  }
-  out.commit();
-}
-
 }  // namespace
 
 std::filesystem::path snapshot_path(const SnapshotMetadata& meta) {
@@ -325,8 +310,8 @@ std::filesystem::path write_species(const SnapshotMetadata& meta, const Particle
     written = w.written();
   }
   if (meta.write_xdmf)
-    write_text_safely(xdmf_path(meta),
-                      io::xdmf_text(final_path.filename().string(), meta.time, written));
+    io::write_text_file(xdmf_path(meta),
+                        io::xdmf_text(final_path.filename().string(), meta.time, written));
   return final_path;
 }
 

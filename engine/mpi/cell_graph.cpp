@@ -8,11 +8,9 @@ namespace sphs::mpi {
 CellGraph cell_graph(const Space& space) {
   const int tops = space.top_count();
   std::vector<std::int64_t> particles(static_cast<std::size_t>(tops), 0);
-  std::vector<std::int64_t> cost(static_cast<std::size_t>(tops), 0);
-  for (int c = 0; c < tops; ++c) {
+  for (int c = 0; c < tops; ++c)
     particles[static_cast<std::size_t>(c)] = static_cast<std::int64_t>(space.cell(c).count());
-    cost[static_cast<std::size_t>(c)] = particles[static_cast<std::size_t>(c)];
-  }
+  std::vector<std::int64_t> cost = particles;  // one per particle (drifts, kicks), then the pairs
   std::vector<std::tuple<int, int, std::int64_t>> edges;
   const std::vector<int>& task_cells = space.task_cells();
   for (std::size_t t = 0; t < task_cells.size(); ++t) {

@@ -1,5 +1,5 @@
 // The cell graph of a built space (decomposition.hpp): its top cells, their particles,
-// and the estimated costs of the work on them (docs/mpi.md "Costs").
+// and the estimated costs of the work on them (docs/mpi.md "Decomposition", "The cell graph").
 #pragma once
 
 #include "mpi/decomposition.hpp"

@@ -49,14 +49,6 @@ int Communicator::launcher_rank() {
   return std::max(0, launcher_variable({"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}));
 }
 
-bool Communicator::built_with_mpi() {
-#if defined(SPHS_WITH_MPI)
-  return true;
-#else
-  return false;
-#endif
-}
-
 #if defined(SPHS_WITH_MPI)
 
 Communicator::Communicator(int& argc, char**& argv) {

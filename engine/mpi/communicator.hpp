@@ -46,7 +46,6 @@ class Communicator {
   static bool launched_by_launcher();
   static int launcher_size();
   static int launcher_rank();
-  static bool built_with_mpi();
 
  private:
   int rank_ = 0;

@@ -49,24 +49,16 @@ CellGraph CellGraph::from_edges(std::array<int, 3> dims, int dimension,
   return g;
 }
 
+static_assert(method_names.size() == static_cast<std::size_t>(DecompositionMethod::memory) + 1,
+              "one name per method");
+
 std::string_view method_name(DecompositionMethod method) {
-  switch (method) {
-    case DecompositionMethod::sfc:
-      return "sfc";
-    case DecompositionMethod::metis:
-      return "metis";
-    case DecompositionMethod::region:
-      return "region";
-    case DecompositionMethod::memory:
-      return "memory";
-  }
-  return "?";
+  return method_names[static_cast<std::size_t>(method)];
 }
 
 DecompositionMethod method_from_name(std::string_view name) {
-  for (DecompositionMethod m : {DecompositionMethod::sfc, DecompositionMethod::metis,
-                                DecompositionMethod::region, DecompositionMethod::memory})
-    if (method_name(m) == name) return m;
+  for (std::size_t m = 0; m < method_names.size(); ++m)
+    if (method_names[m] == name) return static_cast<DecompositionMethod>(m);
   throw std::invalid_argument("unknown decomposition method '" + std::string(name) + "'");
 }
 
@@ -143,7 +135,8 @@ bool cut_curve(const std::vector<int>& order, const std::vector<std::int64_t>& w
 }
 
 // The contiguous cut of the Hilbert order with the smallest largest piece (bisection
-// on that bound; the greedy cut is feasible exactly above the optimum).
+// on that bound; the greedy cut is feasible exactly above the optimum). `hi` stays
+// feasible (the total is), so the last cut succeeds and every rank has a cell.
 std::vector<int> sfc_partition(const CellGraph& g, int ranks) {
   const std::vector<int> order = hilbert_order(g.dims, g.dimension);
   const std::vector<std::int64_t>& w = g.cost;
@@ -197,9 +190,9 @@ std::vector<int> decompose(const CellGraph& graph, int ranks, DecompositionMetho
                      std::to_string(graph.dims[2]) + "); use at most " + std::to_string(cells) +
                      " ranks");
   if (ranks == 1) return std::vector<int>(static_cast<std::size_t>(cells), 0);
-  std::vector<int> rank_of_cell = method == DecompositionMethod::sfc
-                                      ? sfc_partition(graph, ranks)
-                                      : metis_partition(graph, ranks, method);
+  // The curve's cut gives every rank a cell (sfc_partition); METIS may leave one empty.
+  if (method == DecompositionMethod::sfc) return sfc_partition(graph, ranks);
+  std::vector<int> rank_of_cell = metis_partition(graph, ranks, method);
   fill_empty_ranks(graph, ranks, rank_of_cell);
   return rank_of_cell;
 }

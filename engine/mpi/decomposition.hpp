@@ -51,7 +51,10 @@ struct CellGraph {
 
 enum class DecompositionMethod { sfc, metis, region, memory };
 
-// "sfc", "metis", "region", "memory" (the DomainDecomposition:initial_type values).
+// The methods' names, in enumerator order (the DomainDecomposition:initial_type values,
+// engine/params/schema_decomposition.cpp, and those of `sphs decompose --method`).
+inline constexpr std::array<std::string_view, 4> method_names{"sfc", "metis", "region", "memory"};
+
 std::string_view method_name(DecompositionMethod method);
 DecompositionMethod method_from_name(std::string_view name);  // std::invalid_argument if unknown
 bool metis_available();  // sphs was built with METIS (SPHS_ENABLE_METIS)

@@ -14,6 +14,7 @@ std::vector<ParameterSpec> decomposition_parameters() {
                  "on the cell graph, weighted by the estimated costs of cells and "
                  "interactions), region (SWIFT's: METIS without weights, equal cell counts), "
                  "memory (SWIFT's: METIS balancing the particle counts)")
+          // mpi::method_names (engine/mpi/decomposition.hpp); params sits below mpi.
           .one_of({"sfc", "metis", "region", "memory"}),
       string_key(D, "repartition_type", "fullcosts",
                  "how a distributed run decomposes again: none, fullcosts (SWIFT's: METIS with "

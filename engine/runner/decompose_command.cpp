@@ -6,6 +6,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.hpp"
@@ -23,6 +24,9 @@
 namespace sphs {
 
 namespace {
+
+// A row of the printed per-rank table, and its header: rank cells particles weight boundary.
+constexpr std::string_view row_format = "{:>6} {:>8} {:>12} {:>16} {:>10}";
 
 struct Report {
   std::vector<std::string> lines;  // the printed report
@@ -63,8 +67,7 @@ Report make_report(const Parameters& params, const mpi::CellGraph& g, int ranks,
   r.lines.push_back("particles: " + std::to_string(particles));
   r.lines.push_back(
       "weight: particle pairs one neighbour loop examines, plus one per particle (estimated)");
-  r.lines.push_back(fmt::format("{:>6} {:>8} {:>12} {:>16} {:>10}", "rank", "cells", "particles",
-                                "weight", "boundary"));
+  r.lines.push_back(fmt::format(row_format, "rank", "cells", "particles", "weight", "boundary"));
   r.table = fmt::format(
       "# sphs decompose {}: {} ranks, initial_type {}, top cells {}\n"
       "# imbalance (max/mean) {:.4f} weight (bound {:.4f}), {:.4f} particles; edge cut {} of {} "
@@ -74,8 +77,7 @@ Report make_report(const Parameters& params, const mpi::CellGraph& g, int ranks,
       s.imbalance_bound, s.particle_imbalance, s.cut_edges, s.edges, s.cut_cost, s.edge_cost);
   for (int k = 0; k < ranks; ++k) {
     const mpi::RankLoad& l = s.ranks[static_cast<std::size_t>(k)];
-    r.lines.push_back(fmt::format("{:>6} {:>8} {:>12} {:>16} {:>10}", k, l.cells, l.particles,
-                                  l.cost, l.boundary_cells));
+    r.lines.push_back(fmt::format(row_format, k, l.cells, l.particles, l.cost, l.boundary_cells));
     r.table += fmt::format("{} {} {} {} {}\n", k, l.cells, l.particles, l.cost, l.boundary_cells);
   }
   r.lines.push_back(fmt::format(
