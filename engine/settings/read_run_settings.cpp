@@ -316,8 +316,10 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
   e.section = found;
   potentials::ExternalPotential& m = e.physics;
   const double G = PhysicalConstants::in_units(units).newton_G;
-  // 100 km/s/Mpc in internal units (SWIFT's const_reduced_hubble).
-  const double H100 = 1e7 / (1e6 * cgs::parsec) * units.time();
+  // H_0 = h x 100 km/s/Mpc in internal units (SWIFT: h const_reduced_hubble).
+  const auto hubble = [&](double h) {
+    return cosmology::hubble_constant(h, 1e6 * cgs::parsec, units.time());
+  };
   e.relative_to_box_centre = p.get_int(S, "useabspos") == 0;
   const std::vector<double> x = p.get_doubles(S, "position");
   for (int d = 0; d < 3; ++d) m.centre[d] = x[static_cast<std::size_t>(d)];
@@ -336,9 +338,11 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
       m.gm = G * need("mass");
       m.scale_length = need("scalelength");
     } else {
-      // SWIFT's idealised disk: the Hernquist halo of the NFW halo (M200, c), minus the
-      // disk and the bulge.
-      const double H0 = need("h") * H100;
+      // SWIFT's idealised disk (src/potential/hernquist/potential.h): the Hernquist halo
+      // of the NFW halo (M200, c), minus the disk and the bulge. Halo of 200 times the
+      // critical density 3 H_0^2 / (8 pi G): G M_200 = 100 H_0^2 R_200^3, V_200^2 =
+      // G M_200 / R_200, so V_200 = 10 H_0 R_200.
+      const double H0 = hubble(need("h"));
       double M200 = p.get_double(S, "M200"), V200 = p.get_double(S, "V200");
       double R200 = p.get_double(S, "R200");
       if (M200 > 0.0) {
@@ -353,8 +357,13 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
       } else {
         throw InputError(p.message(S, "idealizeddisk", "1 needs one of M200, V200, R200 > 0"));
       }
+      // The Hernquist halo with the NFW halo's mass within R_200 and its inner density
+      // (rho -> M / (2 pi a^2 r) = rho_0 r_s / r): a / (R_200 + a) = sqrt(b),
+      // b = 2 f(c) / c^2, i.e. a = R_200 (b + sqrt b) / (1 - b): the matching of
+      // Springel, Di Matteo & Hernquist 2005 (MNRAS 361, 776; a = r_s sqrt(2 f(c)), their
+      // Hernquist halo of total mass M_200) solved for M(<R_200) = M_200, as SWIFT does.
       const double c = need("concentration");
-      const double b = 2.0 / (c * c) * (std::log1p(c) - c / (1.0 + c));
+      const double b = 2.0 / (c * c) * potentials::nfw_mass_profile(c);
       m.scale_length = R200 * (b + std::sqrt(b)) / (1.0 - b);
       const double total = (R200 + m.scale_length) * (R200 + m.scale_length) / (R200 * R200) * M200;
       const double halo =
@@ -365,7 +374,7 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
     }
   } else {
     m.model = potentials::Model::nfw;
-    const double H0 = p.get_double(S, "h") * H100;
+    const double H0 = hubble(p.get_double(S, "h"));
     const double M200 = p.get_double(S, "M_200");
     m.gm = G * M200;
     m.concentration = p.get_double(S, "concentration");

@@ -9,9 +9,17 @@
 //               M(<r) = M_200 (ln(1 + r/r_s) - r/(r + r_s)) / f(c),
 //               f(c) = ln(1 + c) - c/(1 + c)
 //
-// The time-step criteria are SWIFT's: the isothermal sphere dt <= mult |a| / |da/dt| along
-// the orbit; Hernquist and NFW dt <= mult × the circular period at the softened radius,
-// never below mult × the period at the softening length.
+// The isothermal sphere is the singular one, rho = v^2 / (4 pi G r^2), M(<r) = v^2 r / G.
+// Hernquist: Hernquist 1990, ApJ 356, 359, sec. 2 (M(<r) = M r^2 / (r + a)^2 its eq. 3),
+// with r -> s as SWIFT's src/potential/hernquist/potential.h. NFW: the density of Navarro,
+// Frenk & White 1997, ApJ 490, 493, eq. 1, rho_0 / (x (1 + x)^2) with x = r / r_s,
+// normalised by M(<c r_s) = M_200 (their eq. 2: 4 pi rho_0 r_s^3 = M_200 / f(c)); M(<r) and
+// phi are its integrals (softening: docs/external-potentials.md "Decisions").
+//
+// The time-step criteria are SWIFT's (src/potential/*/potential.h): the isothermal sphere
+// dt <= mult |a| / |da/dt| along the orbit; Hernquist and NFW dt <= mult × the circular
+// period at the softened radius, never below mult × the period at the softening length
+// (SWIFT's mintime).
 #pragma once
 
 #include <algorithm>
@@ -24,6 +32,11 @@ namespace sphs::potentials {
 
 enum class Model { none, isothermal, hernquist, nfw };
 
+// NFW: m(x) = ln(1 + x) - x / (1 + x), so that M(<x r_s) = M_200 m(x) / m(c).
+inline double nfw_mass_profile(double x) {
+  return std::log1p(x) - x / (1.0 + x);
+}
+
 struct ExternalPotential {
   Model model = Model::none;
   std::array<double, 3> centre{0.0, 0.0, 0.0};
@@ -34,10 +47,8 @@ struct ExternalPotential {
   double scale_length = 0.0;   // Hernquist: a; NFW: r_s = R_200 / c
   double concentration = 0.0;  // NFW: c
 
-  // NFW: f(c) = ln(1 + c) - c / (1 + c).
-  double nfw_mass_term() const {
-    return std::log1p(concentration) - concentration / (1.0 + concentration);
-  }
+  // NFW: f(c) = m(c) = ln(1 + c) - c / (1 + c).
+  double nfw_mass_term() const { return nfw_mass_profile(concentration); }
 };
 
 // G M(<r): the mass enclosed by the sphere of radius r (unsoftened), times G.
@@ -47,10 +58,8 @@ inline double enclosed_gm(const ExternalPotential& p, double r) {
       return p.vrot * p.vrot * r;
     case Model::hernquist:
       return p.gm * r * r / ((r + p.scale_length) * (r + p.scale_length));
-    case Model::nfw: {
-      const double x = r / p.scale_length;
-      return p.gm * (std::log1p(x) - x / (1.0 + x)) / p.nfw_mass_term();
-    }
+    case Model::nfw:
+      return p.gm * nfw_mass_profile(r / p.scale_length) / p.nfw_mass_term();
     case Model::none:
       break;
   }
@@ -87,7 +96,7 @@ inline PotentialSample evaluate(const ExternalPotential& p, const std::array<dou
       const double s = std::sqrt(r2 + p.epsilon * p.epsilon);
       const double x = s / p.scale_length;
       const double f = p.nfw_mass_term();
-      factor = -p.gm * (std::log1p(x) - x / (1.0 + x)) / (f * s * s * s);
+      factor = -p.gm * nfw_mass_profile(x) / (f * s * s * s);
       out.potential = -p.gm * std::log1p(x) / (f * s);
       break;
     }

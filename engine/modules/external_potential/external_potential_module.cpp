@@ -62,9 +62,7 @@ void ExternalPotentialModule::run_task(const Task& task, int) {
     const ParticleRange r = c.range(s);
     for (std::size_t i = r.begin; i < r.end; ++i) {
       if (!pass.is_active(p, i)) continue;
-      std::array<double, 3> dx{};
-      for (int d = 0; d < 3; ++d) dx[d] = p.at(Field::position, i, d) - model_.centre[d];
-      const potentials::PotentialSample e = potentials::evaluate(model_, dx);
+      const potentials::PotentialSample e = potentials::evaluate(model_, offset(p, i));
       for (int d = 0; d < 3; ++d) p.at(Field::external_acceleration, i, d) = e.acceleration[d];
       p.at(Field::external_potential, i) = e.potential;
     }
@@ -75,32 +73,34 @@ void ExternalPotentialModule::synchronise_velocities(ParticleSet& copy, integert
   for (Species s : {Species::gas, Species::dark_matter}) {
     ParticleData& p = copy[s];
     if (!p.has(Field::external_potential)) continue;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      std::array<double, 3> dx{};
-      for (int d = 0; d < 3; ++d) dx[d] = p.at(Field::position, i, d) - model_.centre[d];
-      p.at(Field::external_potential, i) = potentials::evaluate(model_, dx).potential;
-    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+      p.at(Field::external_potential, i) = potentials::evaluate(model_, offset(p, i)).potential;
   }
 }
 
 // SWIFT's criteria (physics/potentials/external_potential.hpp), with the velocity of the
 // kick state (SWIFT's v_full) and the external acceleration.
-void ExternalPotentialModule::limit_time_steps(Species s, ParticleData& p, ParticleRange r,
+void ExternalPotentialModule::limit_time_steps(Species, ParticleData& p, ParticleRange r,
                                                const PassState& pass) {
   if (!p.has(Field::external_acceleration) || !(model_.timestep_mult > 0.0)) return;
-  (void)s;
   const Field vf = p.has(Field::velocity_full) ? Field::velocity_full : Field::velocity;
   double* dt = p.column(Field::time_step);
   for (std::size_t i = r.begin; i < r.end; ++i) {
     if (!pass.is_active(p, i)) continue;
-    std::array<double, 3> dx{}, v{}, a{};
+    std::array<double, 3> v{}, a{};
     for (int d = 0; d < 3; ++d) {
-      dx[d] = p.at(Field::position, i, d) - model_.centre[d];
       v[d] = p.at(vf, i, d);
       a[d] = p.at(Field::external_acceleration, i, d);
     }
-    lower_time_step(dt[i], potentials::time_step(model_, dx, v, a));
+    lower_time_step(dt[i], potentials::time_step(model_, offset(p, i), v, a));
   }
+}
+
+// Particle i's position relative to the centre of the potential.
+std::array<double, 3> ExternalPotentialModule::offset(const ParticleData& p, std::size_t i) const {
+  std::array<double, 3> dx{};
+  for (int d = 0; d < 3; ++d) dx[d] = p.at(Field::position, i, d) - model_.centre[d];
+  return dx;
 }
 
 }  // namespace sphs

@@ -31,6 +31,8 @@ class ExternalPotentialModule final : public Module {
   const potentials::ExternalPotential& potential() const { return model_; }
 
  private:
+  std::array<double, 3> offset(const ParticleData& p, std::size_t i) const;
+
   EngineCore& core_;
   potentials::ExternalPotential model_;  // centre in the box's coordinates
   int type_ = 0;

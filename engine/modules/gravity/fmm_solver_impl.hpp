@@ -241,16 +241,15 @@ void FmmSolver<P>::visit(int a, int b, Kind kind) {
   }
 }
 
-// Softened (and, with a mesh, truncated) pairs; the larger softening of the two.
-// Through a unique image every pair's separation is already its nearest image's and
-// the per-pair wrap is skipped; otherwise each pair finds its own.
+// Softened (and, with a mesh, truncated) pairs; the larger softening of the two. A
+// periodic box always has the mesh (check_mesh), an open one a unique image of zero
+// shift. Through a unique image every pair's separation is already its nearest
+// image's and the per-pair wrap is skipped; otherwise each pair finds its own.
 template <int P>
 void FmmSolver<P>::p2p(int a, int b, const gravity::CellImage& image) {
-  const Vector3& shift = image.shift;
-  if (!core_.box.periodic) return p2p_pairs<false, false>(a, b, shift);
-  if (state_.r_s > 0.0)
-    return image.unique ? p2p_pairs<false, true>(a, b, shift) : p2p_pairs<true, true>(a, b, shift);
-  return image.unique ? p2p_pairs<false, false>(a, b, shift) : p2p_pairs<true, false>(a, b, shift);
+  if (!mesh_) return p2p_pairs<false, false>(a, b, image.shift);
+  if (image.unique) return p2p_pairs<false, true>(a, b, image.shift);
+  return p2p_pairs<true, true>(a, b, image.shift);
 }
 
 template <int P>
