@@ -57,11 +57,7 @@ Driver::Driver(ParticleSet particles, const Box& box, const EngineSettings& sett
   if (settings.gravity.enabled) modules_.push_back(std::make_unique<GravityModule>(core_));
   if (settings.external_potential.enabled())
     modules_.push_back(std::make_unique<ExternalPotentialModule>(core_));
-  if (settings.cooling.enabled()) {
-    if (core_.particles.size(Species::gas) == 0)
-      throw InputError("Cooling: these initial conditions hold no gas to cool");
-    modules_.push_back(std::make_unique<CoolingModule>(core_));
-  }
+  if (settings.cooling.enabled()) modules_.push_back(std::make_unique<CoolingModule>(core_));
 
   // Fields: what the modules ask for, and the positions at the last rebuild (the
   // space's criterion).

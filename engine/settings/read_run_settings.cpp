@@ -226,8 +226,7 @@ CoolingSettings read_cooling(const Parameters& p, const UnitSystem& units) {
   if (m.model == cooling::Model::constant_lambda && !p.is_set(C, "lambda_nH2_cgs"))
     throw InputError(p.message(C, "model", "constant_lambda needs Cooling:lambda_nH2_cgs"));
   m.gamma = p.get_double("EoS", "gamma");
-  m.constants = {cgs::boltzmann_k,    cgs::proton_mass,           cgs::electron_mass,
-                 cgs::speed_of_light, cgs::thomson_cross_section, cgs::stefan_boltzmann};
+  m.constants = cooling_cgs_constants();
   c.cooling_tstep_mult = p.get_double(C, "cooling_tstep_mult");
   c.density_in_cgs = units.density();
   c.specific_energy_in_cgs = units.specific_energy();

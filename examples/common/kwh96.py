@@ -3,7 +3,8 @@ Hernquist (1996, ApJS 105, 19; KWH96), in numpy, written separately from the C++
 physics/cooling (docs/cooling.md): the Table 2 rates, equations 33-38 for the abundances
 without a UV background, the Table 1 cooling rates, Compton cooling off the CMB from the
 physical constants; and the isochoric cooling of such a gas, du/dt = -Lambda n_H^2 / rho,
-solved with scipy. cgs throughout. Used by examples/cooling_box/plot.py and, as the
+solved with scipy; and the temperature convention of SWIFT's constant-Lambda model. cgs
+throughout. Used by examples/cooling_box/plot.py, tests/cooling/cooling_runs.py and, as the
 independent evaluation, by tests/cooling/kwh96_reference.py.
 """
 import numpy as np
@@ -109,3 +110,20 @@ def isochoric_cooling(T0, n_H, times, T_min, X=0.76, gamma=5.0 / 3.0):
     if sol.status == 1:  # reached the floor: it stays there
         T[times >= sol.t[-1]] = T_min
     return T
+
+
+# SWIFT's constant-Lambda model (physics/cooling/cooling_model.cpp): mu = 4 / (1 + 3X)
+# neutral below the ionisation temperature 1e4 K, 4 / (3 + 5X) fully ionised above.
+def constant_lambda_energy(T, X=0.76, gamma=5.0 / 3.0):
+    """The u [erg/g] of T [K] in SWIFT's constant-Lambda convention."""
+    mu = 4.0 / (1.0 + 3.0 * X) if T < 1e4 else 4.0 / (3.0 + 5.0 * X)
+    return K_B * T / ((gamma - 1.0) * mu * M_P)
+
+
+def constant_lambda_temperature(u, X=0.76, gamma=5.0 / 3.0):
+    """The T [K] of u [erg/g] (array) in SWIFT's constant-Lambda convention: 1e4 K where
+    the gas is between neutral and ionised."""
+    T_over_mu = (gamma - 1.0) * u * M_P / K_B
+    mu_i, mu_n = 4.0 / (3.0 + 5.0 * X), 4.0 / (1.0 + 3.0 * X)
+    return np.where(T_over_mu * mu_i >= 1e4, T_over_mu * mu_i,
+                    np.where(T_over_mu * mu_n < 1e4, T_over_mu * mu_n, 1e4))

@@ -31,8 +31,8 @@ parser.add_argument("--check", action="store_true")
 args = parser.parse_args()
 
 first = sa.all_snapshots(args.output)[0]
+par = sa.snapshot_parameters(first)
 with h5py.File(first, "r") as f:
-    par = {k: (v.decode() if isinstance(v, bytes) else str(v)) for k, v in f["Parameters"].attrs.items()}
     units = {k: float(np.ravel(f["Units"].attrs[k])[0]) for k in f["Units"].attrs}
     rho_internal = float(np.mean(f["PartType0/Density"][:]))
 u_L, u_M = units["Unit length in cgs (U_L)"], units["Unit mass in cgs (U_M)"]
@@ -49,14 +49,6 @@ t = stats["time"] * u_t  # s
 u = stats["E_int"] / stats["mass"] * (u_L / u_t) ** 2  # erg / g
 
 
-def lambda_temperature(u):
-    """SWIFT's constant-Lambda convention: neutral mu below 1e4 K, ionised above."""
-    T_over_mu = (gamma - 1.0) * u * kwh96.M_P / kwh96.K_B
-    mu_i, mu_n = 4.0 / (3.0 + 5.0 * X), 4.0 / (1.0 + 3.0 * X)
-    return np.where(T_over_mu * mu_i >= 1e4, T_over_mu * mu_i,
-                    np.where(T_over_mu * mu_n < 1e4, T_over_mu * mu_n, 1e4))
-
-
 dense = np.linspace(0.0, t[-1], 600)
 if model == "primordial_cie":
     T_run = np.array([kwh96.temperature(x, X, gamma) for x in u])
@@ -65,11 +57,12 @@ if model == "primordial_cie":
     label = "primordial gas (KWH96)"
 elif model == "constant_lambda":
     lam = float(par["Cooling:lambda_nH2_cgs"])
-    mu_floor = 4.0 / (1.0 + 3.0 * X) if T_min < 1e4 else 4.0 / (3.0 + 5.0 * X)
-    u_min = kwh96.K_B * T_min / ((gamma - 1.0) * mu_floor * kwh96.M_P)
-    T_run = lambda_temperature(u)
-    T_exact = lambda_temperature(np.maximum(u[0] - lam * n_H**2 / rho * t, u_min))
-    curve = lambda_temperature(np.maximum(u[0] - lam * n_H**2 / rho * dense, u_min))
+    u_min = kwh96.constant_lambda_energy(T_min, X, gamma)
+    T_run = kwh96.constant_lambda_temperature(u, X, gamma)
+    T_exact = kwh96.constant_lambda_temperature(np.maximum(u[0] - lam * n_H**2 / rho * t, u_min),
+                                                X, gamma)
+    curve = kwh96.constant_lambda_temperature(np.maximum(u[0] - lam * n_H**2 / rho * dense, u_min),
+                                              X, gamma)
     label = f"constant Lambda / n_H^2 = {lam:g}"
 else:
     sys.exit(f"plot.py: Cooling:model is {model}: nothing cools")

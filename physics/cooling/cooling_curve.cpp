@@ -57,12 +57,15 @@ std::size_t CoolingCurve::segment(double u) const {
   return std::min(k, u_.size() - 2);
 }
 
+double CoolingCurve::exponent(std::size_t k, double L0, double L1) const {
+  return std::log(L1 / L0) / (log_u_[k + 1] - log_u_[k]);
+}
+
 double CoolingCurve::lambda(double u, double n_H) const {
   if (!(u >= u_.front())) return 0.0;
   const std::size_t k = segment(u);
-  const double L0 = node_lambda(k, n_H), L1 = node_lambda(k + 1, n_H);
-  const double slope = std::log(L1 / L0) / (log_u_[k + 1] - log_u_[k]);
-  return L1 * std::exp(slope * (std::log(u) - log_u_[k + 1]));
+  const double L1 = node_lambda(k + 1, n_H);
+  return L1 * std::exp(exponent(k, node_lambda(k, n_H), L1) * (std::log(u) - log_u_[k + 1]));
 }
 
 // Townsend (2009) eqs. A1-A2 on segment k, Lambda = L1 (u / u1)^alpha with (u1, L1) its
@@ -71,17 +74,22 @@ double CoolingCurve::lambda(double u, double n_H) const {
 //                  = (u1 / L1) e^(a x) g(a, x_lo - x),     a = 1 - alpha,
 // and the end of a shorter step s = rate dt solves the same equation for x_lo:
 //   x_end = x + log1p(-a S e^(-a x)) / a,                  S = s L1 / u1.
+// Walking down, segment k - 1 starts at node k: its upper node's Lambda and ln u are
+// those of segment k's lower node, so each segment crossed evaluates one node.
 double CoolingCurve::cool(double u, double n_H, double rate, double dt, double u_floor) const {
   const double floor = std::max(u_floor, u_.front());
   if (!(dt > 0.0) || !(rate > 0.0) || !(n_H > 0.0) || !(u > floor)) return u;
+  const double log_floor = std::log(floor);
   double s = rate * dt;  // what is left of the step, in units of Y
   std::size_t k = segment(u);
+  double log_u = std::log(u), L1 = node_lambda(k + 1, n_H);
   for (;;) {
-    const double L0 = node_lambda(k, n_H), L1 = node_lambda(k + 1, n_H);
-    const double a = 1.0 - std::log(L1 / L0) / (log_u_[k + 1] - log_u_[k]);
-    const double x = std::log(u) - log_u_[k + 1];
-    const double lower = std::max(u_[k], floor);
-    const double x_lo = std::log(lower) - log_u_[k + 1];
+    const double L0 = node_lambda(k, n_H);
+    const double a = 1.0 - exponent(k, L0, L1);
+    const double x = log_u - log_u_[k + 1];
+    const bool at_floor = !(u_[k] > floor);  // the walk ends in this segment
+    const double lower = at_floor ? floor : u_[k];
+    const double x_lo = (at_floor ? log_floor : log_u_[k]) - log_u_[k + 1];
     const double scale = u_[k + 1] / L1;
     const double crossing = scale * std::exp(a * x) * segment_integral(a, x_lo - x);
     if (crossing > s) {
@@ -90,9 +98,11 @@ double CoolingCurve::cool(double u, double n_H, double rate, double dt, double u
           std::abs(a) < 1e-12 ? x - S : x + std::log1p(-a * S * std::exp(-a * x)) / a;
       return std::clamp(u_[k + 1] * std::exp(x_end), lower, u);
     }
+    if (at_floor || k == 0) return floor;
     s -= crossing;
     u = lower;
-    if (lower <= floor || k == 0) return floor;
+    log_u = log_u_[k];
+    L1 = L0;
     --k;
   }
 }
@@ -101,14 +111,6 @@ double CoolingCurve::temperature(double u) const {
   const std::size_t k = segment(u);
   const double slope = (log_T_[k + 1] - log_T_[k]) / (log_u_[k + 1] - log_u_[k]);
   return std::exp(log_T_[k + 1] + slope * (std::log(u) - log_u_[k + 1]));
-}
-
-double CoolingCurve::internal_energy(double T) const {
-  const auto it = std::upper_bound(T_.begin(), T_.end(), T);
-  std::size_t k = it == T_.begin() ? 0 : static_cast<std::size_t>(it - T_.begin()) - 1;
-  k = std::min(k, T_.size() - 2);
-  const double slope = (log_u_[k + 1] - log_u_[k]) / (log_T_[k + 1] - log_T_[k]);
-  return std::exp(log_u_[k + 1] + slope * (std::log(T) - log_T_[k + 1]));
 }
 
 }  // namespace sphs::cooling

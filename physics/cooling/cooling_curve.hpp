@@ -41,15 +41,13 @@ class CoolingCurve {
   // exact solution for the tabulated Lambda, never below max(u_floor, the first node's
   // u) and never above u (a gas already below the floor is left alone).
   double cool(double u, double n_H, double rate, double dt, double u_floor) const;
-  // The temperature of u and the u of T: power laws between the nodes (below the first
-  // node and beyond the last, the nearest segment's).
+  // The temperature of u: a power law between the nodes (below the first node and
+  // beyond the last, the nearest segment's).
   double temperature(double u) const;
-  double internal_energy(double T) const;
 
   // Replace the Compton column (a new redshift): one value per node.
   void set_compton(const std::vector<double>& compton);
   std::size_t size() const { return u_.size(); }
-  const std::vector<double>& energies() const { return u_; }
   const std::vector<double>& temperatures() const { return T_; }
 
  private:
@@ -58,6 +56,8 @@ class CoolingCurve {
   double node_lambda(std::size_t k, double n_H) const;
   // The segment [k, k + 1] holding u (the first or last one outside the table).
   std::size_t segment(double u) const;
+  // The exponent alpha of Lambda = L1 (u / u1)^alpha on segment k, from its nodes' L0, L1.
+  double exponent(std::size_t k, double L0, double L1) const;
 
   std::vector<double> u_, log_u_, T_, log_T_, two_body_, three_body_, compton_;
 };

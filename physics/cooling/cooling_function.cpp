@@ -22,18 +22,19 @@ CoolingTerms cooling_terms(double T, double n_H, const Abundances& a, double com
   t.free_free = ne * c.free_free * (a.H_plus + a.He_plus + 4.0 * a.He_plus_plus);
   // n_e (T - T_CMB) C / n_H^2 = x_e (T - T_CMB) C / n_H.
   if (compton_coefficient != 0.0)
-    t.compton = compton_coefficient * ne * (T - cmb_temperature) / n_H;
+    t.compton = compton_cooling(compton_coefficient, ne, T, cmb_temperature) / n_H;
   return t;
 }
 
-DensityDependence density_dependence(double T, const Abundances& a, double compton_coefficient,
-                                     double cmb_temperature) {
+DensityDependence density_dependence(double T, const Abundances& a) {
   const kwh96::CoolingCoefficients c = kwh96::cooling_coefficients(kwh96::TemperatureFactors(T));
   DensityDependence d;
-  d.two_body = cooling_terms(T, 0.0, a, 0.0, cmb_temperature).total();
+  // cooling_terms at n_H = 0: its He(2^3S) terms vanish. (It evaluates the coefficients c
+  // again; sharing them changes which products the compiler fuses into FMAs, and so the
+  // table's last bits and every primordial run's output.)
+  d.two_body = cooling_terms(T, 0.0, a, 0.0, 0.0).total();
   d.three_body =
       a.electrons * a.electrons * a.He_plus * (c.excitation_He_triplet + c.ionisation_He_triplet);
-  d.compton = compton_coefficient * a.electrons * (T - cmb_temperature);
   return d;
 }
 

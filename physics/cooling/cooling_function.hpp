@@ -36,19 +36,25 @@ struct CoolingTerms {
 CoolingTerms cooling_terms(double T, double n_H, const Abundances& a, double compton_coefficient,
                            double cmb_temperature);
 
-// The density dependence of Lambda / n_H^2 at T: two_body + n_H three_body + compton / n_H
-// [erg cm^3 s^-1; three_body erg cm^6 s^-1, compton erg s^-1].
+// The collisional part of Lambda / n_H^2 at T: two_body + n_H three_body [erg cm^3 s^-1;
+// three_body erg cm^6 s^-1]; Compton cooling adds compton_cooling() / n_H.
 struct DensityDependence {
-  double two_body = 0.0, three_body = 0.0, compton = 0.0;
+  double two_body = 0.0, three_body = 0.0;
 };
-DensityDependence density_dependence(double T, const Abundances& a, double compton_coefficient,
-                                     double cmb_temperature);
+DensityDependence density_dependence(double T, const Abundances& a);
 
 // Inverse Compton cooling off a black body of temperature T_CMB [K]: the rate per
 // electron and kelvin, Lambda_C = C n_e (T - T_CMB), C = 4 sigma_T a_R k_B T_CMB^4 /
 // (m_e c) with a_R = 4 sigma_SB / c (KWH96 eq. 24: 5.41e-36 (1+z)^4 erg cm^3 s^-1 K^-1
 // for their T_0 = 2.7 K) [erg s^-1 K^-1].
 double compton_coefficient(double cmb_temperature, const CgsConstants& c);
+// Compton cooling per hydrogen nucleus, Lambda_C / n_H = C x_e (T - T_CMB) [erg s^-1], of
+// the coefficient C above and x_e = n_e / n_H (KWH96 eq. 24); its part of Lambda / n_H^2
+// is this / n_H.
+inline double compton_cooling(double coefficient, double electrons, double T,
+                              double cmb_temperature) {
+  return coefficient * electrons * (T - cmb_temperature);
+}
 
 // A primordial gas of hydrogen mass fraction X and adiabatic index gamma: number
 // densities and internal energy from the density and the abundances.

@@ -13,20 +13,20 @@ constexpr double ionisation_temperature = 1e4;
 
 }  // namespace
 
-CoolingCurve primordial_cooling_curve(const PrimordialGas& gas, double compton_coefficient,
-                                      double cmb_temperature, double log_T_min, double log_T_max,
-                                      int per_decade) {
+CoolingCurve primordial_cooling_curve(const PrimordialGas& gas, std::vector<double>& electrons,
+                                      double log_T_min, double log_T_max, int per_decade) {
   const int n = static_cast<int>(std::lround((log_T_max - log_T_min) * per_decade)) + 1;
   std::vector<CoolingCurve::Node> nodes(static_cast<std::size_t>(n));
+  electrons.resize(nodes.size());
   for (int k = 0; k < n; ++k) {
     CoolingCurve::Node& node = nodes[static_cast<std::size_t>(k)];
     node.T = std::pow(10.0, log_T_min + (log_T_max - log_T_min) * k / (n - 1));
     const Abundances a = ionisation_equilibrium(node.T, gas.helium_ratio());
     node.u = gas.internal_energy(node.T, a);
-    const DensityDependence d = density_dependence(node.T, a, compton_coefficient, cmb_temperature);
+    const DensityDependence d = density_dependence(node.T, a);
     node.two_body = d.two_body;
     node.three_body = d.three_body;
-    node.compton = d.compton;
+    electrons[static_cast<std::size_t>(k)] = a.electrons;
   }
   return CoolingCurve(std::move(nodes));
 }
@@ -36,11 +36,7 @@ CoolingModel::CoolingModel(const CoolingParameters& parameters)
       gas_{parameters.hydrogen_mass_fraction, parameters.gamma, parameters.constants} {
   if (!(p_.constants.boltzmann_k > 0.0 && p_.constants.proton_mass > 0.0))
     throw std::invalid_argument("CoolingModel: the cgs constants are not set");
-  if (p_.model == Model::primordial_cie) {
-    curve_ = primordial_cooling_curve(gas_, 0.0, p_.cmb_temperature_today);
-    for (double T : curve_->temperatures())
-      node_electrons_.push_back(ionisation_equilibrium(T, gas_.helium_ratio()).electrons);
-  }
+  if (p_.model == Model::primordial_cie) curve_ = primordial_cooling_curve(gas_, node_electrons_);
   const double T_min = p_.minimum_temperature;
   u_floor_ = T_min > 0.0 ? internal_energy(T_min) : 0.0;
 }
@@ -51,7 +47,7 @@ void CoolingModel::set_redshift(double z) {
   const double C = compton_coefficient(T_cmb, p_.constants);
   std::vector<double> compton(curve_->size());
   for (std::size_t k = 0; k < compton.size(); ++k)
-    compton[k] = C * node_electrons_[k] * (curve_->temperatures()[k] - T_cmb);
+    compton[k] = compton_cooling(C, node_electrons_[k], curve_->temperatures()[k], T_cmb);
   curve_->set_compton(compton);
 }
 

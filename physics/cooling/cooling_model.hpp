@@ -54,8 +54,6 @@ class CoolingModel {
   double internal_energy(double T) const;
   // The u of minimum_temperature.
   double minimum_energy() const { return u_floor_; }
-  // The tabulated curve (primordial_cie; nullptr for the other models).
-  const CoolingCurve* curve() const { return curve_ ? &*curve_ : nullptr; }
 
  private:
   // Constant Lambda: u of T (SWIFT's convention, one mean molecular weight per side of
@@ -71,10 +69,10 @@ class CoolingModel {
 };
 
 // The cooling curve of primordial gas in collisional ionisation equilibrium between
-// 10^log_T_min and 10^log_T_max K, `per_decade` nodes per decade, with the Compton
-// coefficient C and T_CMB of a redshift (C = 0: none).
-CoolingCurve primordial_cooling_curve(const PrimordialGas& gas, double compton_coefficient,
-                                      double cmb_temperature, double log_T_min = 1.0,
-                                      double log_T_max = 10.0, int per_decade = 1000);
+// 10^log_T_min and 10^log_T_max K, `per_decade` nodes per decade, without Compton cooling
+// (CoolingModel::set_redshift adds it); `electrons` receives n_e / n_H at the nodes.
+CoolingCurve primordial_cooling_curve(const PrimordialGas& gas, std::vector<double>& electrons,
+                                      double log_T_min = 1.0, double log_T_max = 10.0,
+                                      int per_decade = 1000);
 
 }  // namespace sphs::cooling

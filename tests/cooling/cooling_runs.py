@@ -10,7 +10,7 @@ units of a galaxy (kpc, Msun, km/s) at n_H ~ 0.1 cm^-3. Cases:
                 the E_rad column;
   energy        a radiative blast (Sedov, classic SPH): E_kin + E_int + E_rad conserved to
                 the hydrodynamics' own tolerance on the blast without cooling (1.1e-2
-                measured), and to 1e-3 with cooling_tstep_mult 0.1 (3.8e-4 measured);
+                measured), and to 1e-3 with cooling_tstep_mult 0.1 (4.2e-4 measured);
   threads       the blast with primordial cooling on 1 and 2 threads: snapshots and
                 statistics.txt bitwise identical;
   restart       the blast stopped at a checkpoint with particles on several time bins and
@@ -31,10 +31,12 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "restart"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples" / "common"))
 from restart_test import Failure, check, fresh, step_lines  # noqa: E402
+from kwh96 import K_B, M_P, constant_lambda_energy  # noqa: E402
+from sphs_analysis import read_statistics  # noqa: E402
 
 TIMEOUT = 120
-K_B, M_P = 1.380649e-16, 1.67262192369e-24  # CODATA 2018, cgs
 UNITS = {"UnitMass_in_cgs": 1.98841e33, "UnitLength_in_cgs": 3.0856775814913673e21,
          "UnitVelocity_in_cgs": 1e5, "UnitCurrent_in_cgs": 1, "UnitTemp_in_cgs": 1}
 U_TIME = UNITS["UnitLength_in_cgs"] / UNITS["UnitVelocity_in_cgs"]
@@ -88,13 +90,6 @@ def sphs(binary, folder, *args, command="run"):
     return r.stdout
 
 
-def statistics(folder):
-    lines = (folder / "statistics.txt").read_text().splitlines()
-    names = lines[2].lstrip("#").split()
-    table = np.atleast_2d(np.loadtxt(folder / "statistics.txt", comments="#"))
-    return {name: table[:, k] for k, name in enumerate(names)}
-
-
 def same_outputs(a, b, pattern):
     """Every /PartType0 dataset of every snapshot and statistics.txt identical bytes."""
     snaps = sorted(p.name for p in (a / "output").glob(pattern))
@@ -125,12 +120,6 @@ def case_plan(binary, scratch):
     return "cooling module and task with a model, none without"
 
 
-def constant_lambda_energy(T, X=0.76):
-    """SWIFT's constant-Lambda convention: neutral mu below 1e4 K, fully ionised above."""
-    mu = 4.0 / (1.0 + 3.0 * X) if T < 1e4 else 4.0 / (3.0 + 5.0 * X)
-    return K_B * T / ((GAMMA - 1.0) * mu * M_P)
-
-
 def case_closed_form(binary, scratch):
     X, T_min = 0.76, 2e4
     report = []
@@ -149,9 +138,10 @@ def case_closed_form(binary, scratch):
         n_H = X * rho[0] / M_P
         rate = lam * n_H ** 2 / rho[0]  # erg g^-1 s^-1
         t_cool = u0[0] / rate
-        s = statistics(folder)
+        s = read_statistics(folder / "statistics.txt")
         u = s["E_int"] / s["mass"] * U_ENERGY
-        exact = np.maximum(u0[0] - rate * s["time"] * U_TIME, constant_lambda_energy(T_min))
+        u_min = constant_lambda_energy(T_min, X, GAMMA)
+        exact = np.maximum(u0[0] - rate * s["time"] * U_TIME, u_min)
         mu = 4.0 / (3.0 + 5.0 * X)  # ionised: every T here is >= 2e4 K
         T, T_exact = (GAMMA - 1) * mu * M_P * u / K_B, (GAMMA - 1) * mu * M_P * exact / K_B
         err = np.abs(T / T_exact - 1).max()
@@ -172,7 +162,7 @@ def case_closed_form(binary, scratch):
 
 
 def energy_error(folder):
-    s = statistics(folder)
+    s = read_statistics(folder / "statistics.txt")
     E = s["E_kin"] + s["E_int"] + s.get("E_rad", 0.0)
     return np.abs(E / E[0] - 1).max(), s
 
@@ -240,7 +230,7 @@ Statistics: {{delta_time: 0, file_name: statistics.txt}}
 """
     folder = fresh(scratch, "comoving", text)
     sphs(binary, folder, "--threads", "2")
-    s = statistics(folder)
+    s = read_statistics(folder / "statistics.txt")
     a = s["a"]
     with h5py.File(folder / "output/box_0000.hdf5", "r") as f:
         rho_c = float(f["PartType0/Density"][0]) * msun10 / mpc**3  # comoving rho', cgs
@@ -261,7 +251,7 @@ Statistics: {{delta_time: 0, file_name: statistics.txt}}
     primordial = fresh(scratch, "primordial", text.replace(
         f"model: constant_lambda, lambda_nH2_cgs: {lam}", "model: primordial_cie"))
     sphs(binary, primordial, "--threads", "2")
-    p = statistics(primordial)
+    p = read_statistics(primordial / "statistics.txt")
     check(np.all(np.isfinite(p["E_int"])) and p["E_rad"][-1] > 0, "primordial: no radiation")
     return (f"a 0.5 to 1, {100 * lost:.0f}% of the entropy radiated: A within {err:.1e}, "
             f"E_rad within {e_rad:.1e} of the exact solution; primordial radiates "

@@ -1,12 +1,12 @@
 #include "cooling_test_support.hpp"
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_roots.h>
 
 #include <cmath>
 #include <functional>
-#include <stdexcept>
+
+#include "cosmology/quadrature.hpp"
 
 namespace sphs::cooling::test {
 namespace {
@@ -36,7 +36,7 @@ double brent(std::function<double(double)> f, double lo, double hi) {
 
 DirectPrimordial::DirectPrimordial(const CoolingParameters& p, double rho, double redshift)
     : gas_{p.hydrogen_mass_fraction, p.gamma, p.constants} {
-  gsl_set_error_handler_off();
+  cosmology::use_gsl_status_codes();
   n_H_ = gas_.hydrogen_density(rho);
   rate_ = n_H_ * n_H_ / rho;
   T_cmb_ = p.cmb_temperature_today * (1.0 + redshift);
@@ -60,16 +60,13 @@ double DirectPrimordial::lambda(double u) const {
 
 // In ln u: dt = u dln u / (rate Lambda(u)), smooth over the decades the gas crosses.
 double DirectPrimordial::cooling_time(double u_from, double u_to) const {
-  std::function<double(double)> f = [&](double lu) {
-    const double u = std::exp(lu);
-    return u / (rate_ * lambda(u));
-  };
-  gsl_function F{&call, &f};
-  gsl_integration_workspace* w = gsl_integration_workspace_alloc(2000);
-  double result = 0.0, error = 0.0;
-  gsl_integration_qags(&F, std::log(u_to), std::log(u_from), 0.0, 1e-10, 2000, w, &result, &error);
-  gsl_integration_workspace_free(w);
-  return result;
+  cosmology::Quadrature quadrature("the cooling time", 1e-10);
+  return quadrature.singular(
+      [&](double lu) {
+        const double u = std::exp(lu);
+        return u / (rate_ * lambda(u));
+      },
+      std::log(u_to), std::log(u_from));
 }
 
 double DirectPrimordial::solution(double u0, double t, double u_floor) const {

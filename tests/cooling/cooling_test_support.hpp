@@ -1,17 +1,13 @@
 // Shared set-up of the cooling tests: the model's parameters with the engine's cgs
 // constants, and the isochoric reference solution of du/dt = -Lambda n_H^2 / rho from
-// the rates themselves (not the model's table), by GSL quadrature and root finding.
+// the rates themselves (not the model's table), by GSL quadrature (physics/cosmology's
+// Quadrature) and root finding.
 #pragma once
 
 #include "cooling/cooling_model.hpp"
-#include "units/physical_constants_cgs.hpp"
+#include "modules/cooling/cooling_settings.hpp"
 
 namespace sphs::cooling::test {
-
-inline CgsConstants cgs_constants() {
-  return {cgs::boltzmann_k,    cgs::proton_mass,           cgs::electron_mass,
-          cgs::speed_of_light, cgs::thomson_cross_section, cgs::stefan_boltzmann};
-}
 
 inline CoolingParameters parameters(Model model, double minimum_temperature,
                                     double lambda_nH2 = 0.0, double X = 0.76) {
@@ -20,7 +16,7 @@ inline CoolingParameters parameters(Model model, double minimum_temperature,
   p.hydrogen_mass_fraction = X;
   p.minimum_temperature = minimum_temperature;
   p.lambda_nH2 = lambda_nH2;
-  p.constants = cgs_constants();
+  p.constants = cooling_cgs_constants();
   return p;
 }
 

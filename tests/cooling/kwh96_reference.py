@@ -26,7 +26,6 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples" / "common"))
 import kwh96  # noqa: E402  (the independent evaluation: numpy, from the paper)
 
-T0_CMB = kwh96.T0_CMB
 TOOL = None
 failures = []
 
@@ -43,10 +42,6 @@ def code_table(X, n_H, z, lo, hi, n):
     return np.atleast_1d(np.genfromtxt(out.splitlines(), delimiter=",", names=True))
 
 
-def reference(T, X, n_H, z):
-    return kwh96.evaluate(T, X, n_H, z)
-
-
 def relative(a, b):
     scale = np.maximum(np.abs(a), np.abs(b))
     return np.where(scale > 0.0, np.abs(a - b) / np.where(scale > 0.0, scale, 1.0), 0.0)
@@ -60,7 +55,7 @@ def main():
     for n_H in (1e-3, 1.0, 1e4):
         for z in (0.0, 2.0):
             c = code_table(X, n_H, z, 4.0, 8.0, 401)
-            r = reference(c["T"], X, n_H, z)
+            r = kwh96.evaluate(c["T"], X, n_H, z)
             for name in ("H0", "H_plus", "He0", "He_plus", "He_plus_plus", "electrons", "u",
                          "excitation", "ionisation", "recombination", "free_free", "compton",
                          "total"):
@@ -68,7 +63,7 @@ def main():
                 check(worst < 1e-12, f"n_H {n_H:g}, z {z:g}: {name} within {worst:.1e} of KWH96 (tolerance 1e-12)")
             # 4. The table the update integrates, between its nodes (1/1000 dex apart).
             c = code_table(X, n_H, z, 4.10037, 7.99913, 389)
-            r = reference(c["T"], X, n_H, z)
+            r = kwh96.evaluate(c["T"], X, n_H, z)
             worst = relative(c["table"], r["total"]).max()
             check(worst < 2e-4, f"n_H {n_H:g}, z {z:g}: tabulated Lambda within {worst:.1e} of the rates (tolerance 2e-4)")
     # 2. Abundances.
@@ -80,7 +75,7 @@ def main():
     check(e_H < 1e-14 and e_He < 1e-14, f"H and He abundances sum to one ({e_H:.1e}, {e_He:.1e}; tolerance 1e-14)")
     check(e_q < 1e-15, f"charge balance n_e = n_H+ + n_He+ + 2 n_He++ ({e_q:.1e})")
     h = code_table(1.0, 1.0, 0.0, 3.0, 9.0, 601)
-    r = reference(h["T"], 1.0, 1.0, 0.0)
+    r = kwh96.evaluate(h["T"], 1.0, 1.0, 0.0)
     x = r["ionisation_H0"] / (r["recombination_H_plus"] + r["ionisation_H0"])
     e_x = relative(h["H_plus"], x).max()
     no_he = max(np.abs(h[k]).max() for k in ("He0", "He_plus", "He_plus_plus"))
@@ -112,8 +107,8 @@ def main():
     # 5. Compton: KWH96's coefficient for T_0 = 2.7 K, (T_0 / 2.7)^4 for ours.
     z = 3.0
     c = code_table(X, 1e-4, z, 6.0, 6.0, 2)
-    coefficient = c["compton"][0] * 1e-4 / (c["electrons"][0] * (c["T"][0] - T0_CMB * (1 + z)) * (1 + z) ** 4)
-    kwh = 5.41e-36 * (T0_CMB / 2.7) ** 4
+    coefficient = c["compton"][0] * 1e-4 / (c["electrons"][0] * (c["T"][0] - kwh96.T0_CMB * (1 + z)) * (1 + z) ** 4)
+    kwh = 5.41e-36 * (kwh96.T0_CMB / 2.7) ** 4
     check(abs(coefficient / kwh - 1.0) < 1e-3,
           f"Compton coefficient {coefficient:.4e} = KWH96's 5.41e-36 (T_0/2.7 K)^4 = {kwh:.4e} (tolerance 1e-3)")
     if failures:

@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "cooling_test_support.hpp"
+#include "units/physical_constants_cgs.hpp"
 
 namespace sphs::cooling::test {
 namespace {
 
-// n_H = 0.1 cm^-3 of a gas with X = 0.76.
+// The mass density [g cm^-3] of hydrogen density n_H [cm^-3], hydrogen mass fraction X.
 double density_of(double n_H, double X = 0.76) {
   return n_H * cgs::proton_mass / X;
 }

@@ -13,6 +13,8 @@ CoolingModule::CoolingModule(EngineCore& core)
     : core_(core),
       model_(core.settings.cooling.physics),
       eos_(EquationOfState::ideal_gas(core.settings.cooling.physics.gamma)) {
+  if (core.particles.size(Species::gas) == 0)
+    throw InputError("Cooling: these initial conditions hold no gas to cool");
   if (core.box.dimension != 3)
     throw InputError("Cooling: radiative cooling needs a 3D run (this one is " +
                      std::to_string(core.box.dimension) +
@@ -50,7 +52,8 @@ void CoolingModule::build() {
 }
 
 // Comoving runs: the scale factor of the pass (the steps' end) and the redshift of its
-// Compton cooling, set before any task reads the model.
+// Compton cooling, set before any task reads the model. Then what abort_pass restores:
+// the kick states and radiated energies of the active gas.
 void CoolingModule::prepare_pass(PassState& pass) {
   cooling_pass_ = pass.kicks_close();
   if (!cooling_pass_) return;
@@ -62,28 +65,23 @@ void CoolingModule::prepare_pass(PassState& pass) {
   const ParticleData& gas = core_.gas();
   saved_entropy_.resize(gas.size());
   saved_radiated_.resize(gas.size());
-  const double* A = gas.column(Field::entropy_full);
-  const double* E = gas.column(Field::radiated_energy);
-  for (std::size_t t = 0; t < pass.gas_active.size(); ++t) {
-    if (!pass.gas_active[t]) continue;
-    const ParticleRange r = core_.task_cell(t).gas();
-    std::copy(A + r.begin, A + r.end, saved_entropy_.begin() + std::ptrdiff_t(r.begin));
-    std::copy(E + r.begin, E + r.end, saved_radiated_.begin() + std::ptrdiff_t(r.begin));
-  }
+  copy_active_gas(pass, gas.column(Field::entropy_full), saved_entropy_.data());
+  copy_active_gas(pass, gas.column(Field::radiated_energy), saved_radiated_.data());
 }
 
 void CoolingModule::abort_pass(PassState& pass) {
   if (!cooling_pass_) return;
   ParticleData& gas = core_.gas();
-  double* A = gas.column(Field::entropy_full);
-  double* E = gas.column(Field::radiated_energy);
+  copy_active_gas(pass, saved_entropy_.data(), gas.column(Field::entropy_full));
+  copy_active_gas(pass, saved_radiated_.data(), gas.column(Field::radiated_energy));
+}
+
+// The ranges of the task cells with active gas, from one per-gas-particle array to another.
+void CoolingModule::copy_active_gas(const PassState& pass, const double* from, double* to) const {
   for (std::size_t t = 0; t < pass.gas_active.size(); ++t) {
     if (!pass.gas_active[t]) continue;
     const ParticleRange r = core_.task_cell(t).gas();
-    std::copy(saved_entropy_.begin() + std::ptrdiff_t(r.begin),
-              saved_entropy_.begin() + std::ptrdiff_t(r.end), A + r.begin);
-    std::copy(saved_radiated_.begin() + std::ptrdiff_t(r.begin),
-              saved_radiated_.begin() + std::ptrdiff_t(r.end), E + r.begin);
+    std::copy(from + r.begin, from + r.end, to + r.begin);
   }
 }
 

@@ -51,6 +51,7 @@ class CoolingModule final : public Module {
 
  private:
   void cool_cell(std::size_t t);
+  void copy_active_gas(const PassState& pass, const double* from, double* to) const;
 
   EngineCore& core_;
   cooling::CoolingModel model_;

@@ -3,8 +3,15 @@
 #pragma once
 
 #include "cooling/cooling_model.hpp"
+#include "units/physical_constants_cgs.hpp"
 
 namespace sphs {
+
+// The constants of the cooling physics, from engine/units (CODATA 2018).
+inline cooling::CgsConstants cooling_cgs_constants() {
+  return {cgs::boltzmann_k,    cgs::proton_mass,           cgs::electron_mass,
+          cgs::speed_of_light, cgs::thomson_cross_section, cgs::stefan_boltzmann};
+}
 
 struct CoolingSettings {
   // The model and its parameters in cgs (physics/cooling/cooling_model.hpp); model
