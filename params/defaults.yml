@@ -63,6 +63,14 @@ Scene:
   # square_size: 0.5           # real in (0, 1) [internal length]: side of the dense square centred at (0.5, 0.5)
   # spacing_ratio: 1           # real > 0: lattice spacing outside / inside the square (1: equal spacing, sqrt(contrast): equal masses)
   # scheme_equilibrium: false  # bool: true: entropies set at step 0 so that the scheme's own pressure is uniform (contact smeared over a kernel); false: A = P / rho^gamma of each phase (sharp)
+  # --- cooling_halo: hot gas halo in hydrostatic equilibrium in a static NFW halo, rotating
+  # particles: 20000      # integer >= 64: about this many gas particles (equal masses; the lattice inside the sphere)
+  # gas_fraction: 0.1     # real in (0, 1]: gas density over the NFW density, f_b
+  # gas_radius: 1         # real > 0 [R_200]: outer radius of the gas
+  # spin_parameter: 0.04  # real >= 0: lambda' = J / (sqrt(2) M V_200 R_200) of the gas inside R_200 (Bullock et al. 2001)
+  # box_size: 0           # real >= 0 [internal length]: side of the closed cubic box, the halo at its centre; 0 = 10 gas radii
+  # glass_file: ""        # string: HDF5 file whose positions replace the lattice (a relaxed glass); empty = cubic lattice
+  # glass_tiles: 1        # integer >= 1: copies of the glass along each side
   # --- cosmological_box: periodic box of cold dark matter (and gas with Omega_b > 0): Zel'dovich/2LPT lattice of a Gaussian field with the run's background (needs a Cosmology section)
   # box_size:                         # real > 0, required [internal length]: comoving side L of the periodic box (no h)
   # seed: 1                           # integer in [0, 1e+18]: seed of the random field (the same seed gives the same particles)

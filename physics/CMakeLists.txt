@@ -23,6 +23,7 @@ add_library(sphs_physics STATIC
   cooling/cooling_function.cpp
   cooling/cooling_curve.cpp
   cooling/cooling_model.cpp
+  potentials/hydrostatic_halo.cpp
 )
 target_include_directories(sphs_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The error types (support/errors.hpp) live in physics, the lowest layer; the engine

@@ -261,14 +261,15 @@ def shrinking_sphere(x, m, box, periodic, start="densest", n_min=N_INNER):
                     f"{steps} steps of 2.5%, {len(sel)} particles in the last sphere")
 
 
-def fof_labels(x, box, periodic, b=0.2):
+def fof_labels(x, box, periodic, b=0.2, link=None):
     """Friends-of-friends groups (Davis et al. 1985) of linking length b times the mean
-    separation: (labels, linking length)."""
+    separation in the box, or `link` when given: (labels, linking length)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
 
-    link = b * (np.prod(box) / len(x)) ** (1.0 / 3.0)
+    if link is None:
+        link = b * (np.prod(box) / len(x)) ** (1.0 / 3.0)
     tree = cKDTree(x, boxsize=box if periodic else None)
     pairs = tree.query_pairs(link, output_type="ndarray")
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(x),) * 2)

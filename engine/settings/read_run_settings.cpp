@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "kernels/kernel_list.hpp"
+#include "potentials/hydrostatic_halo.hpp"
 #include "runner/commands.hpp"
 #include "settings/cosmology_section.hpp"
 #include "settings/output_list.hpp"
@@ -52,6 +53,11 @@ SceneValues read_scene_values(const Parameters& p) {
     for (const ParameterSpec* spec : Schema::instance().keys("Cosmology", p.scene()))
       v.set("Cosmology", spec->key, p.get("Cosmology", spec->key),
             p.is_set("Cosmology", spec->key));
+  // The isolated-halo scenes put their gas in equilibrium in the run's static potential.
+  for (const char* section : {"NFWPotential"})
+    if (p.has_section(section))
+      for (const ParameterSpec* spec : Schema::instance().keys(section, p.scene()))
+        v.set(section, spec->key, p.get(section, spec->key), p.is_set(section, spec->key));
   return v;
 }
 
@@ -372,12 +378,13 @@ ExternalPotentialSettings read_external_potential(const Parameters& p, const Uni
       m.gm = G * halo;
     }
   } else {
-    m.model = potentials::Model::nfw;
-    const double H0 = hubble(p.get_double(S, "h"));
-    const double M200 = p.get_double(S, "M_200");
-    m.gm = G * M200;
-    m.concentration = p.get_double(S, "concentration");
-    m.scale_length = std::cbrt(G * M200 / (100.0 * H0 * H0)) / m.concentration;  // R_200 / c
+    const potentials::ExternalPotential halo =
+        potentials::nfw_halo(G, hubble(p.get_double(S, "h")), p.get_double(S, "M_200"),
+                             p.get_double(S, "concentration"), m.epsilon);
+    m.model = halo.model;
+    m.gm = halo.gm;
+    m.concentration = halo.concentration;
+    m.scale_length = halo.scale_length;
   }
   return e;
 }

@@ -85,6 +85,27 @@ inline double normal_random(std::mt19937_64& rng) {
   return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * std::numbers::pi * v);
 }
 
+// The points of a uniform cube inside the unit sphere, centred on 0: a cell-centred lattice
+// of spacing dx = (4 pi / 3 N)^(1/3), one point per volume dx^3 of the sphere, over a cube of
+// an even number of points per side (symmetric, no point at r = 0), or the glass of
+// Scene:glass_file scaled to the same cube (uniform_positions). Spherical scenes move them
+// radially to their mass profile.
+inline std::vector<Point> unit_sphere_points(const SceneParameters& p, long long n_target) {
+  const double dx = std::cbrt(4.0 * std::numbers::pi / (3.0 * static_cast<double>(n_target)));
+  const long long side = 2 * static_cast<long long>(std::ceil(1.0 / dx));
+  const double L = static_cast<double>(side) * dx;
+  std::vector<Point> points;
+  for (Point x : uniform_positions(p, 3, side, L)) {
+    double r2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      x[d] -= 0.5 * L;
+      r2 += x[d] * x[d];
+    }
+    if (r2 < 1.0 && r2 > 0.0) points.push_back(x);
+  }
+  return points;
+}
+
 // Equal masses: the centre of mass is the mean position and the total momentum is
 // m times the mean velocity. Subtracting both (long-double sums, so that N = 1e6 still
 // leaves round-off) puts the system at rest at the origin.

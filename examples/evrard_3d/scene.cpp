@@ -40,24 +40,13 @@ InitialConditions generate_evrard_3d(const SceneParameters& p) {
   const double R = p.get_double("Scene", "radius");
   const double u = p.get_double("Scene", "internal_energy") * newton_G_internal(p) * M / R;
 
-  // A lattice of spacing dx = (4 pi / 3 N)^(1/3), one point per volume dx^3 of the unit
-  // sphere, over a cube of an even number of points per side that holds the sphere:
-  // centred on 0, symmetric, and no point at r = 0. A glass is scaled to the same cube.
-  const double dx = std::cbrt(4.0 * std::numbers::pi / (3.0 * static_cast<double>(n_target)));
-  const long long side = 2 * static_cast<long long>(std::ceil(1.0 / dx));
-  const double L = static_cast<double>(side) * dx;
-  std::vector<Point> points;
-  for (Point x : uniform_positions(p, 3, side, L)) {
+  std::vector<Point> points = unit_sphere_points(p, n_target);
+  for (Point& x : points) {
     double r2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      x[d] -= 0.5 * L;
-      r2 += x[d] * x[d];
-    }
-    if (r2 >= 1.0 || r2 == 0.0) continue;
+    for (int d = 0; d < 3; ++d) r2 += x[d] * x[d];
     // r -> r^(3/2): the unit vector times r^(3/2) is x times r^(1/2).
     const double stretch = R * std::pow(r2, 0.25);
     for (int d = 0; d < 3; ++d) x[d] *= stretch;
-    points.push_back(x);
   }
   if (points.size() < 8) throw InputError("Scene:particles: fewer than 8 points in the sphere");
 

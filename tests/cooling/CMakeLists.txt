@@ -23,3 +23,10 @@ foreach(_case plan closed_form energy threads restart comoving example)
                    ${CMAKE_CURRENT_BINARY_DIR}/scratch ${_case})
   set_tests_properties(cooling.${_case} PROPERTIES LABELS cooling TIMEOUT 120)
 endforeach()
+
+# The cooling halo: the clump finder of examples/cooling_halo on a snapshot with known
+# clumps, and the example at 3000 particles through `sphs run` and plot.py.
+add_test(NAME cooling.halo
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cooling_halo.py $<TARGET_FILE:sphs>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cooling_halo)
+set_tests_properties(cooling.halo PROPERTIES LABELS "cooling;cli" TIMEOUT 600)
