@@ -36,6 +36,7 @@
 #include "space/space.hpp"
 #include "task_graph.hpp"
 #include "task_profile.hpp"
+#include "timeline/time_line.hpp"
 #include "units/unit_system.hpp"
 
 namespace sphs {
@@ -185,6 +186,18 @@ int command_ic(const Parameters& params, const std::filesystem::path& output_fil
 
 namespace {
 
+// With steps dt_max / 2^k a run that is not a whole number of dt_max ends in a cascade of
+// ever shorter steps of every particle (TimeLine::remainder_steps); a few are harmless.
+void warn_remainder_steps(const TimeLine& tl) {
+  const int extra = tl.remainder_steps();
+  if (extra > 4)
+    spdlog::warn(
+        "TimeIntegration:time_end: the run is not a whole number of TimeIntegration:dt_max, so "
+        "its last dt_max is cut into {} steps of every particle; a time_end that is one avoids "
+        "them",
+        extra);
+}
+
 // The nearest existing ancestor of `file` must be a writable folder (nothing is
 // created here). InputError naming the key and the path otherwise.
 void check_output_location(const ParameterRef& key, const std::filesystem::path& file) {
@@ -275,6 +288,7 @@ int command_run(const Parameters& params, const RunOptions& options) {
     s = make_run_setup(settings);
     // Before anything is written: assembling the engine checks what needs the ICs.
     sim = make_simulation(s.choice, s.ic.particles(), s.ic.box, s.settings);
+    warn_remainder_steps(sim->time_line());
     s.ic.gas = ParticleData();
     s.ic.dark_matter = ParticleData();
   }

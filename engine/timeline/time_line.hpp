@@ -16,6 +16,7 @@
 // (the velocity v' = a^2 dx/dt under gravity).
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <memory>
 
@@ -128,6 +129,14 @@ class TimeLine {
                              integertime_t end_new) const {
     if (comoving()) return kick_first_half(ti_begin, end_old) - kick_first_half(ti_begin, end_new);
     return 0.5 * double(end_old - end_new) * dt_base_;
+  }
+
+  // The steps the run's last, partial dt_max takes: every particle ends at end(), so what
+  // remains after the last whole dt_max is covered by its binary digits, one step of every
+  // particle each (0 when the run is a whole number of dt_max, as it always is for steps of
+  // the run length over a power of two).
+  int remainder_steps() const {
+    return std::popcount(static_cast<std::uint64_t>(end_ % step_of_bin(0)));
   }
 
   // The bin of a new step of at most dt (time) starting at ti: the longest step that fits

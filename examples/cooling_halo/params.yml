@@ -35,7 +35,7 @@ Cooling:
   cooling_tstep_mult: 0      # the update is exact for any step (Townsend 2009)
 TimeIntegration:
   time_end: 1.0227           # 1 Gyr
-  dt_max: 0.01               # 9.8 Myr
+  dt_max: 0.010227           # 10 Myr: time_end is 100 of them
   time_bins: dt_max
 Snapshots:
   basename: cooling_halo

@@ -190,5 +190,24 @@ TEST(TimeLine, FactorsAndBins) {
   EXPECT_THROW(TimeLine(0.0, 1.0, -1.0, 40), InputError);
 }
 
+// A run that is not a whole number of dt_max ends in a cascade of shorter steps: as many as
+// remainder_steps() says, counted by taking the longest allowed step from the last whole
+// dt_max to the end.
+TEST(TimeLine, RemainderStepsAreTheLastCascade) {
+  for (const double time_end : {1.0, 1.0227, 2.0454, 0.37}) {
+    const TimeLine tl(0.0, time_end, 1e-2, 40);
+    integertime_t ti = tl.end() / tl.step_of_bin(0) * tl.step_of_bin(0);
+    int steps = 0;
+    while (ti < tl.end()) {
+      ti += tl.step_of_bin(tl.bin_for_step(1e-2, ti));
+      ++steps;
+    }
+    EXPECT_EQ(ti, tl.end());
+    EXPECT_EQ(steps, tl.remainder_steps()) << "time_end " << time_end;
+  }
+  EXPECT_EQ(TimeLine(0.0, 1.0, 1e-2, 40).remainder_steps(), 0);
+  EXPECT_GT(TimeLine(0.0, 1.0227, 1e-2, 40).remainder_steps(), 4);
+}
+
 }  // namespace
 }  // namespace sphs
