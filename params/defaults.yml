@@ -66,7 +66,7 @@ Scene:
   # --- cooling_halo: hot gas halo in hydrostatic equilibrium in a static NFW halo, rotating
   # particles: 20000      # integer >= 64: about this many gas particles (equal masses; the lattice inside the sphere)
   # gas_fraction: 0.1     # real in (0, 1]: gas density over the NFW density, f_b
-  # gas_radius: 1         # real > 0 [R_200]: outer radius of the gas
+  # gas_radius: 3         # real > 0 [R_200]: outer radius of the gas (beyond R_200 it holds the halo up, docs/cooling-halo.md)
   # spin_parameter: 0.04  # real >= 0: lambda' = J / (sqrt(2) M V_200 R_200) of the gas inside R_200 (Bullock et al. 2001)
   # box_size: 0           # real >= 0 [internal length]: side of the closed cubic box, the halo at its centre; 0 = 10 gas radii
   # glass_file: ""        # string: HDF5 file whose positions replace the lattice (a relaxed glass); empty = cubic lattice

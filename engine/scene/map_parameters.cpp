@@ -53,4 +53,22 @@ std::string MapParameters::get_string(std::string_view section, std::string_view
   return text(section, key);
 }
 
+std::vector<double> MapParameters::get_doubles(std::string_view section,
+                                               std::string_view key) const {
+  const std::string& t = text(section, key);
+  std::vector<double> out;
+  const char* c = t.c_str();
+  while (*c != '\0') {
+    if (*c == '[' || *c == ']' || *c == ',' || *c == ' ') {
+      ++c;
+      continue;
+    }
+    char* end = nullptr;
+    out.push_back(std::strtod(c, &end));
+    if (end == c) throw InputError(join(section, key) + ": '" + t + "' is not a list of numbers");
+    c = end;
+  }
+  return out;
+}
+
 }  // namespace sphs

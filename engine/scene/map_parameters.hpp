@@ -21,6 +21,8 @@ class MapParameters final : public SceneParameters {
   long long get_int(std::string_view section, std::string_view key) const override;
   bool get_bool(std::string_view section, std::string_view key) const override;
   std::string get_string(std::string_view section, std::string_view key) const override;
+  // "[a, b, c]" or "a, b, c".
+  std::vector<double> get_doubles(std::string_view section, std::string_view key) const override;
 
  private:
   const std::string& text(std::string_view section, std::string_view key) const;

@@ -46,6 +46,7 @@ class SceneParameters {
   virtual long long get_int(std::string_view section, std::string_view key) const = 0;
   virtual bool get_bool(std::string_view section, std::string_view key) const = 0;
   virtual std::string get_string(std::string_view section, std::string_view key) const = 0;
+  virtual std::vector<double> get_doubles(std::string_view section, std::string_view key) const = 0;
 };
 
 template <class P>
@@ -62,6 +63,9 @@ class ParametersView final : public SceneParameters {
   bool get_bool(std::string_view s, std::string_view k) const override { return p_.get_bool(s, k); }
   std::string get_string(std::string_view s, std::string_view k) const override {
     return p_.get_string(s, k);
+  }
+  std::vector<double> get_doubles(std::string_view s, std::string_view k) const override {
+    return p_.get_doubles(s, k);
   }
 
  private:

@@ -43,6 +43,9 @@ class WithDefaults final : public SceneParameters {
   std::string get_string(std::string_view s, std::string_view k) const override {
     return pick(s, k).get_string(s, k);
   }
+  std::vector<double> get_doubles(std::string_view s, std::string_view k) const override {
+    return pick(s, k).get_doubles(s, k);
+  }
 
  private:
   const SceneParameters& pick(std::string_view s, std::string_view k) const {

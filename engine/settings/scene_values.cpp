@@ -60,4 +60,8 @@ std::string SceneValues::get_string(std::string_view section, std::string_view k
   return typed<std::string>(value(section, key), section, key, "string");
 }
 
+std::vector<double> SceneValues::get_doubles(std::string_view section, std::string_view key) const {
+  return typed<std::vector<double>>(value(section, key), section, key, "real list");
+}
+
 }  // namespace sphs

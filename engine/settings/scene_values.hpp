@@ -27,6 +27,7 @@ class SceneValues final : public SceneParameters {
   long long get_int(std::string_view section, std::string_view key) const override;
   bool get_bool(std::string_view section, std::string_view key) const override;
   std::string get_string(std::string_view section, std::string_view key) const override;
+  std::vector<double> get_doubles(std::string_view section, std::string_view key) const override;
 
  private:
   struct Value {

@@ -86,6 +86,14 @@ def temperature(u, X=0.76, gamma=5.0 / 3.0):
                                np.log(1.0), np.log(1e11), xtol=1e-14, rtol=1e-14)))
 
 
+def temperatures(u, X=0.76, gamma=5.0 / 3.0):
+    """T [K] of an array of specific energies u [erg/g]: u(T) tabulated on 1401 points from 1e2
+    to 1e9 K and inverted by interpolation in log-log (at most 7e-5 from temperature(), near
+    the hydrogen ionisation at 1.3e4 K); for snapshots of many particles."""
+    T = np.logspace(2.0, 9.0, 1401)
+    return np.exp(np.interp(np.log(u), np.log(evaluate(T, X, gamma=gamma)["u"]), np.log(T)))
+
+
 def isochoric_cooling(T0, n_H, times, T_min, X=0.76, gamma=5.0 / 3.0):
     """T(t) [K] at `times` [s] of a gas at fixed n_H [cm^-3] cooling from T0 [K] by
     du/dt = -Lambda n_H^2 / rho, never below T_min: integrated in ln T,

@@ -54,19 +54,15 @@ class Snapshot:
             self.t = float(np.ravel(f["Header"].attrs["Time"])[0]) * units["time"] / GYR
         self.X = _parameter(params, "Cooling:H_mass_fraction", 0.76)
         self.gamma = _parameter(params, "EoS:gamma", 5.0 / 3.0)
-        self.T = temperature(self.u, self.X, self.gamma)
+        self.T = kwh96.temperatures(self.u, self.X, self.gamma)
         self.r = np.linalg.norm(self.x, axis=1)
         # R_200 = (G M_200 / (100 H_0^2))^(1/3) (SWIFT's NFWPotential).
+        for key in ("NFWPotential:M_200", "NFWPotential:h"):
+            if key not in params:
+                raise hp.HaloError(f"{path}: no {key} in /Parameters (not a cooling_halo run)")
         M200 = _parameter(params, "NFWPotential:M_200", 0.0) * units["mass"]
-        H0 = 100.0 * _parameter(params, "NFWPotential:h", 0.7) * hp.KM_S / hp.MPC
+        H0 = 100.0 * _parameter(params, "NFWPotential:h", 0.0) * hp.KM_S / hp.MPC
         self.R200 = (hp.NEWTON_G * M200 / (100.0 * H0 * H0)) ** (1.0 / 3.0) / KPC
-
-
-def temperature(u, X, gamma):
-    """T of specific energies u (cm^2 s^-2): u(T) of KWH96's CIE tabulated and inverted."""
-    T = np.logspace(2.0, 9.0, 1401)
-    table = kwh96.evaluate(T, X, gamma=gamma)["u"]
-    return np.exp(np.interp(np.log(u), np.log(table), np.log(T)))
 
 
 def profiles(s, edges):

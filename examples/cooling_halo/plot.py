@@ -103,7 +103,7 @@ if args.maps:
     fig, ax = plt.subplots(2 * len(series), 3, figsize=(12, 8 * len(series)), squeeze=False)
     for k, (label, rows, snaps) in enumerate(series):
         for j, s in enumerate(picks(snaps)):
-            # 60 kpc across at 2 kpc per pixel: about the mean separation of the gas there.
+            # 0.6 R_200 (123 kpc) across at 2 kpc per pixel, about the gas's mean separation there.
             half = 0.3 * s.R200
             bins = np.linspace(-half, half, 62)
             sigma = np.histogram2d(s.x[:, 0], s.x[:, 2], (bins, bins), weights=s.m)[0]

@@ -29,8 +29,8 @@ const SceneKey cooling_halo_keys[] = {
      "about this many gas particles (equal masses; the lattice inside the sphere)"},
     {"gas_fraction", SceneKeyType::real, "0.1", 0, 1, true, false, "",
      "gas density over the NFW density, f_b"},
-    {"gas_radius", SceneKeyType::real, "1.0", 0, 1e300, true, false, "R_200",
-     "outer radius of the gas"},
+    {"gas_radius", SceneKeyType::real, "3.0", 0, 1e300, true, false, "R_200",
+     "outer radius of the gas (beyond R_200 it holds the halo up, docs/cooling-halo.md)"},
     {"spin_parameter", SceneKeyType::real, "0.04", 0, 1e300, false, false, "",
      "lambda' = J / (sqrt(2) M V_200 R_200) of the gas inside R_200 (Bullock et al. 2001)"},
     {"box_size", SceneKeyType::real, "0", 0, 1e300, false, false, "internal length",
@@ -43,6 +43,11 @@ potentials::ExternalPotential scene_nfw(const SceneParameters& p) {
     throw InputError("Scene:name cooling_halo needs an NFWPotential section (its M_200)");
   if (p.is_set(S, "useabspos") && p.get_int(S, "useabspos") != 0)
     throw InputError("NFWPotential:useabspos: cooling_halo puts the halo at the box centre (0)");
+  if (p.is_set(S, "position"))
+    for (double x : p.get_doubles(S, "position"))
+      if (x != 0.0)
+        throw InputError(
+            "NFWPotential:position: cooling_halo puts the halo at the box centre ([0, 0, 0])");
   const double G = scene_support::newton_G_internal(p);
   const double H0 = scene_support::internal_hubble_constant(p, p.get_double(S, "h"));
   return potentials::nfw_halo(G, H0, p.get_double(S, "M_200"), p.get_double(S, "concentration"),

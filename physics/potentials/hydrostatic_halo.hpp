@@ -30,7 +30,7 @@ class HydrostaticGasHalo {
   // gas_fraction f_b of the NFW density, G in internal units.
   HydrostaticGasHalo(const ExternalPotential& nfw, double G, double gas_fraction);
 
-  // rho_g(r) = f_b M_200 / (4 pi f(c) r (r + r_s)^2) (NFW 1997, eq. 3 with M_200).
+  // rho_g(r) = f_b M_200 / (4 pi f(c) r (r + r_s)^2) (NFW 1997, eq. 1, normalised by M_200).
   double density(double r) const;
   // M_g(<r) = f_b M_200 m(r / r_s) / f(c), m(x) = ln(1 + x) - x / (1 + x).
   double enclosed_mass(double r) const;

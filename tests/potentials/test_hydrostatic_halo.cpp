@@ -83,13 +83,14 @@ InitialConditions make_halo(std::map<std::string, std::string> extra = {}) {
                    {"NFWPotential:concentration", "10"},
                    {"NFWPotential:h", "0.704"},
                    {"NFWPotential:epsilon", "1"},
-                   {"Scene:particles", "20000"}});
+                   {"Scene:particles", "20000"},
+                   {"Scene:gas_radius", "1"}});
   for (const auto& [k, v] : extra) p.set(k, v);
   return generate_scene("cooling_halo", p);
 }
 
 TEST(CoolingHaloScene, ParticlesFollowTheHydrostaticHalo) {
-  if (find_scene("cooling_halo") == nullptr) GTEST_SKIP() << "cooling_halo is not registered";
+  ASSERT_NE(find_scene("cooling_halo"), nullptr);
   const InitialConditions ic = make_halo();
   const ParticleData& gas = ic.gas;
   ASSERT_NEAR(static_cast<double>(gas.size()) / 20000.0, 1.0, 0.05);
@@ -135,8 +136,10 @@ TEST(CoolingHaloScene, ParticlesFollowTheHydrostaticHalo) {
 }
 
 TEST(CoolingHaloScene, RefusesAHaloItCannotCentre) {
-  if (find_scene("cooling_halo") == nullptr) GTEST_SKIP() << "cooling_halo is not registered";
+  ASSERT_NE(find_scene("cooling_halo"), nullptr);
   EXPECT_THROW(make_halo({{"NFWPotential:useabspos", "1"}}), InputError);
+  EXPECT_THROW(make_halo({{"NFWPotential:position", "[0, 5, 0]"}}), InputError);
+  EXPECT_NO_THROW(make_halo({{"NFWPotential:position", "[0, 0, 0]"}, {"Scene:particles", "1000"}}));
   MapParameters bare({{"Scene:name", "cooling_halo"}, {"Scene:particles", "1000"}});
   try {
     generate_scene("cooling_halo", bare);

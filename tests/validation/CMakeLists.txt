@@ -182,8 +182,8 @@ foreach(_scheme classic sphs)
     set(_bound 0.07)
   endif()
   sphs_add_validation_run(cooling_halo_equilibrium_${_scheme} ${ex}/cooling_halo TIMEOUT 3600
-    OVERRIDES Cooling:model=none Scene:particles=30000 TimeIntegration:time_end=2.0454
-      Snapshots:delta_time=0.20454 ${_sph}
+    OVERRIDES Cooling:model=none Scene:particles=30000 Scene:spin_parameter=0
+      TimeIntegration:time_end=2.0454 Snapshots:delta_time=0.20454 ${_sph}
     CHECKER ${grav_python} ${ex}/cooling_halo/plot.py @WORK@/output --maps= --radii 0.05 0.25
       --shells 4 --check-equilibrium ${_bound} --time-end 1.99)
 endforeach()
