@@ -169,17 +169,18 @@ sphs_add_validation_run(plummer_3d ${ex}/plummer_3d TIMEOUT 900
 # thermal energy rising more than 5x and, at t = 3, |E_pot| / (E_kin + E_int) within 1.5-2.5.
 # The cooling halo without cooling stays as it started (docs/cooling-halo.md, "Equilibrium"):
 # the mass-weighted SPH density and temperature in 4 shells between 0.05 and 0.25 R_200 over
-# 2 Gyr, 30000 particles on the lattice (gas to 3 R_200). Measured 8.4% / 5.8% (classic: its
-# outer SPH density starts high and the gas at 35-50 kpc expands) and 5.8% / 4.5% (SPHS); the
-# bounds are those plus about 1%. The 5% asked for is not reached at this resolution.
-# About 1.5 min (classic) and 18 min (SPHS) on one core.
+# 2 Gyr, 30000 particles on the lattice (gas to 3 R_200), no spin (the pressure does not hold
+# the rotation). Measured 8.2% / 4.3% (classic: its outer SPH density starts high and the gas
+# at 35-50 kpc expands) and 6.3% / 3.9% (SPHS); the bounds are those plus about 1%. The 5%
+# asked for is not reached at this resolution. About 1.5 min (classic) and 20 min (SPHS) on
+# one core.
 foreach(_scheme classic sphs)
   if(_scheme STREQUAL classic)
     set(_sph SPH:scheme=classic SPH:kernel=cubic SPH:neighbours=48)
     set(_bound 0.095)
   else()
     set(_sph)
-    set(_bound 0.07)
+    set(_bound 0.075)
   endif()
   sphs_add_validation_run(cooling_halo_equilibrium_${_scheme} ${ex}/cooling_halo TIMEOUT 3600
     OVERRIDES Cooling:model=none Scene:particles=30000 Scene:spin_parameter=0
