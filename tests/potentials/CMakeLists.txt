@@ -4,7 +4,8 @@
 # through the engine, and 1 vs 2 threads bitwise.
 add_executable(test_external_potential test_potential_formulas.cpp test_potential_engine.cpp
                                        test_hydrostatic_halo.cpp)
-target_link_libraries(test_external_potential PRIVATE sphs_engine_instances sphs_scene GTest::gtest_main)
+target_link_libraries(test_external_potential PRIVATE sphs_engine_instances sphs_scene PkgConfig::GSL
+                      GTest::gtest_main)
 gtest_discover_tests(test_external_potential DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS external_potential)
 

@@ -1,7 +1,9 @@
 // The gas halo of physics/potentials/hydrostatic_halo.hpp and the cooling_halo scene: the NFW
 // halo's R_200 at 200 times the critical density, the gas mass profile against a quadrature of
 // its density, the inverse of the mass profile, hydrostatic equilibrium dP/dr = -rho_g g by
-// central differences, and the scene's particles: their mass profile, pressures and spin.
+// central differences and against the closed form of Lokas & Mamon (2001), and the scene's
+// particles: their mass profile, pressures and spin.
+#include <gsl/gsl_sf_dilog.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +73,28 @@ TEST(HydrostaticHalo, PressureGradientHoldsTheGas) {
   }
   // The gravity is the potential's softened one: G M(<r) / r^2 well outside epsilon.
   EXPECT_NEAR(halo.gravity(R) / (potentials::enclosed_gm(nfw, R) / (R * R)), 1.0, 1e-4);
+}
+
+// Unsoftened, P / rho_g is the radial velocity dispersion of an isotropic NFW halo in its own
+// potential, in closed form (Lokas & Mamon 2001, MNRAS 321, 155, eq. 14 with beta = 0):
+// an independent check of the quadrature.
+double lokas_mamon_dispersion(double s, double c) {
+  const double cs = c * s, g = 1.0 / (std::log1p(c) - c / (1.0 + c)), l = std::log1p(cs);
+  return 0.5 * c * c * g * s * (1.0 + cs) * (1.0 + cs) *
+         (std::numbers::pi * std::numbers::pi - std::log(cs) - 1.0 / cs -
+          1.0 / ((1.0 + cs) * (1.0 + cs)) - 6.0 / (1.0 + cs) +
+          (1.0 + 1.0 / (cs * cs) - 4.0 / cs - 2.0 / (1.0 + cs)) * l + 3.0 * l * l +
+          6.0 * gsl_sf_dilog(-cs));
+}
+
+TEST(HydrostaticHalo, PressureIsTheIsotropicNfwDispersion) {
+  const auto nfw = potentials::nfw_halo(G, H0, M200, c, 0.0);
+  const HydrostaticGasHalo halo(nfw, G, f_b);
+  const double R = potentials::virial_radius(nfw), V2 = G * M200 / R;
+  for (double s : {0.01, 0.1, 0.5, 1.0, 3.0}) {
+    const double sigma2 = halo.pressure({s * R})[0] / halo.density(s * R);
+    EXPECT_NEAR(sigma2 / (V2 * lokas_mamon_dispersion(s, c)), 1.0, 1e-8) << "s = " << s;
+  }
 }
 
 InitialConditions make_halo(std::map<std::string, std::string> extra = {}) {
