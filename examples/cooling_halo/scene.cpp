@@ -111,13 +111,17 @@ InitialConditions generate_cooling_halo(const SceneParameters& p) {
     for (int d = 0; d < 3; ++d) x[d] += c[d];
   ic.gas = make_gas(placed, 3);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    // The analytic density, a first guess only: the first density loop replaces it, and the
-    // entropy A = P / rho^gamma carries the state.
-    set_gas_state(ic.gas, i, mass, halo.density(radius[i]), pressure[i], gamma);
+    // The analytic density, a first guess only: the first density loop replaces it. The
+    // temperature is the hydrostatic one, u = P / ((gamma - 1) rho), held while the density
+    // becomes the SPH estimate.
+    const double rho = halo.density(radius[i]);
+    ic.gas.at(Field::mass, i) = mass;
+    ic.gas.at(Field::density, i) = rho;
+    ic.gas.at(Field::entropy, i) = pressure[i] / ((gamma - 1.0) * rho);  // u (entropy_flag false)
     ic.gas.at(Field::velocity, i, 0) = -v0 * points[i][1] / radius[i];
     ic.gas.at(Field::velocity, i, 1) = v0 * points[i][0] / radius[i];
   }
-  ic.entropy_flag = true;
+  ic.entropy_flag = false;
   return ic;
 }
 

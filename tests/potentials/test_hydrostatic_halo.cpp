@@ -151,10 +151,12 @@ TEST(CoolingHaloScene, ParticlesFollowTheHydrostaticHalo) {
   // Bullock et al. (2001) eq. 5 with the gas's own J and mass inside R_200.
   const double lambda = J / (std::numbers::sqrt2 * M_in * potentials::virial_velocity(nfw) * R);
   EXPECT_NEAR(lambda / 0.04, 1.0, 1e-12);
-  // The pressure A rho^gamma of the analytic density is the hydrostatic one at each radius.
+  // The pressure (gamma - 1) rho u of the analytic density is the hydrostatic one at each
+  // radius (the column holds u: entropy_flag false).
+  ASSERT_FALSE(ic.entropy_flag);
   const double gamma = 5.0 / 3.0;
   for (std::size_t i = 0; i < gas.size(); i += 1997) {
-    const double P = gas.at(Field::entropy, i) * std::pow(halo.density(r[i]), gamma);
+    const double P = (gamma - 1.0) * halo.density(r[i]) * gas.at(Field::entropy, i);
     EXPECT_NEAR(P / halo.pressure({r[i]})[0], 1.0, 1e-9) << "particle " << i;
   }
 }

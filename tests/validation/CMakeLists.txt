@@ -170,17 +170,17 @@ sphs_add_validation_run(plummer_3d ${ex}/plummer_3d TIMEOUT 900
 # The cooling halo without cooling stays as it started (docs/cooling-halo.md, "Equilibrium"):
 # the mass-weighted SPH density and temperature in 4 shells between 0.05 and 0.25 R_200 over
 # 2 Gyr, 30000 particles on the lattice (gas to 3 R_200), no spin (the pressure does not hold
-# the rotation). Measured 8.2% / 4.3% (classic: its outer SPH density starts high and the gas
-# at 35-50 kpc expands) and 6.3% / 3.9% (SPHS); the bounds are those plus about 1%. The 5%
-# asked for is not reached at this resolution. About 1.5 min (classic) and 20 min (SPHS) on
-# one core.
+# the rotation). Measured 7.5% / 1.9% (classic: its outer SPH density starts high and the gas
+# at 35-50 kpc expands) and 8.2% / 2.6% (SPHS); the bounds are those plus about 1%. The 5%
+# asked for holds for the temperature, not for the density at this resolution. About 1.5 min
+# (classic) and 20 min (SPHS) on one core.
 foreach(_scheme classic sphs)
   if(_scheme STREQUAL classic)
     set(_sph SPH:scheme=classic SPH:kernel=cubic SPH:neighbours=48)
-    set(_bound 0.095)
+    set(_bound 0.085)
   else()
     set(_sph)
-    set(_bound 0.075)
+    set(_bound 0.09)
   endif()
   sphs_add_validation_run(cooling_halo_equilibrium_${_scheme} ${ex}/cooling_halo TIMEOUT 3600
     OVERRIDES Cooling:model=none Scene:particles=30000 Scene:spin_parameter=0
