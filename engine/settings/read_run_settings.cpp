@@ -54,10 +54,9 @@ SceneValues read_scene_values(const Parameters& p) {
       v.set("Cosmology", spec->key, p.get("Cosmology", spec->key),
             p.is_set("Cosmology", spec->key));
   // The isolated-halo scenes put their gas in equilibrium in the run's static potential.
-  for (const char* section : {"NFWPotential"})
-    if (p.has_section(section))
-      for (const ParameterSpec* spec : Schema::instance().keys(section, p.scene()))
-        v.set(section, spec->key, p.get(section, spec->key), p.is_set(section, spec->key));
+  if (const char* N = "NFWPotential"; p.has_section(N))
+    for (const ParameterSpec* spec : Schema::instance().keys(N, p.scene()))
+      v.set(N, spec->key, p.get(N, spec->key), p.is_set(N, spec->key));
   return v;
 }
 

@@ -18,19 +18,13 @@ sys.path.insert(0, os.path.join(HERE, "..", "common"))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 import halo_profiles as hp  # noqa: E402
 import kwh96  # noqa: E402
+import sphs_analysis as sa  # noqa: E402
 
 KPC = hp.MPC / 1e3
 GYR = 3.15576e16  # s (Julian years)
 T_COLD = 1e5      # K: the cold phase
 CLUMP_MIN = 32    # particles in a clump
 CENTRAL = 0.1     # the central region, in R_200: its cold gas is the disc's
-
-
-def _parameter(params, key, default):
-    value = params.get(key, default)
-    if isinstance(value, bytes):
-        value = value.decode()
-    return float(value)
 
 
 class Snapshot:
@@ -41,7 +35,6 @@ class Snapshot:
     def __init__(self, path):
         with h5py.File(path, "r") as f:
             units = hp.read_units(f)
-            params = dict(f["Parameters"].attrs) if "Parameters" in f else {}
             box = np.resize(np.ravel(f["Header"].attrs["BoxSize"]).astype(float), 3)
             g = f["PartType0"]
             velocity = units["length"] / units["time"]
@@ -52,16 +45,17 @@ class Snapshot:
             self.rho = np.array(g["Densities"]) * units["mass"] / hp.MSUN / \
                 (units["length"] / KPC) ** 3
             self.t = float(np.ravel(f["Header"].attrs["Time"])[0]) * units["time"] / GYR
-        self.X = _parameter(params, "Cooling:H_mass_fraction", 0.76)
-        self.gamma = _parameter(params, "EoS:gamma", 5.0 / 3.0)
+        params = sa.snapshot_parameters(path)
+        self.X = float(params.get("Cooling:H_mass_fraction", 0.76))
+        self.gamma = float(params.get("EoS:gamma", 5.0 / 3.0))
         self.T = kwh96.temperatures(self.u, self.X, self.gamma)
         self.r = np.linalg.norm(self.x, axis=1)
         # R_200 = (G M_200 / (100 H_0^2))^(1/3) (SWIFT's NFWPotential).
         for key in ("NFWPotential:M_200", "NFWPotential:h"):
             if key not in params:
                 raise hp.HaloError(f"{path}: no {key} in /Parameters (not a cooling_halo run)")
-        M200 = _parameter(params, "NFWPotential:M_200", 0.0) * units["mass"]
-        H0 = 100.0 * _parameter(params, "NFWPotential:h", 0.0) * hp.KM_S / hp.MPC
+        M200 = float(params["NFWPotential:M_200"]) * units["mass"]
+        H0 = 100.0 * float(params["NFWPotential:h"]) * hp.KM_S / hp.MPC
         self.R200 = (hp.NEWTON_G * M200 / (100.0 * H0 * H0)) ** (1.0 / 3.0) / KPC
 
 

@@ -18,8 +18,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import halo_gas as hg  # noqa: E402
-import sphs_analysis as sa  # noqa: E402  (examples/common, on the path through halo_gas)
+import halo_gas as hg  # noqa: E402  (puts examples/common and scripts on the path)
+import sphs_analysis as sa  # noqa: E402
 
 p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
 p.add_argument("runs", nargs="*", default=["output"], help="output folders of the runs")

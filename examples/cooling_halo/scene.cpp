@@ -12,7 +12,6 @@
 // whose specific angular momentum grows with radius as in cosmological haloes (j ~ r, Bullock
 // et al. 2001, ApJ 555, 240), with v_0 set by the spin parameter
 // lambda' = J / (sqrt(2) M V_200 R_200) of the gas inside R_200 (their eq. 5).
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -37,7 +36,7 @@ const SceneKey cooling_halo_keys[] = {
      "side of the closed cubic box, the halo at its centre; 0 = 10 gas radii"},
     SPHS_GLASS_KEYS};
 
-potentials::ExternalPotential scene_nfw(const SceneParameters& p) {
+potentials::ExternalPotential scene_nfw(const SceneParameters& p, double G) {
   const char* S = "NFWPotential";
   if (!p.is_set(S, "M_200"))
     throw InputError("Scene:name cooling_halo needs an NFWPotential section (its M_200)");
@@ -48,7 +47,6 @@ potentials::ExternalPotential scene_nfw(const SceneParameters& p) {
       if (x != 0.0)
         throw InputError(
             "NFWPotential:position: cooling_halo puts the halo at the box centre ([0, 0, 0])");
-  const double G = scene_support::newton_G_internal(p);
   const double H0 = scene_support::internal_hubble_constant(p, p.get_double(S, "h"));
   return potentials::nfw_halo(G, H0, p.get_double(S, "M_200"), p.get_double(S, "concentration"),
                               p.get_double(S, "epsilon"));
@@ -58,8 +56,8 @@ InitialConditions generate_cooling_halo(const SceneParameters& p) {
   using namespace scene_support;
   require_dimension(p, 3, "cooling_halo");
   const long long n_target = p.get_int("Scene", "particles");
-  const potentials::ExternalPotential nfw = scene_nfw(p);
   const double G = newton_G_internal(p);
+  const potentials::ExternalPotential nfw = scene_nfw(p, G);
   const potentials::HydrostaticGasHalo halo(nfw, G, p.get_double("Scene", "gas_fraction"));
   const double R200 = potentials::virial_radius(nfw);
   const double r_gas = p.get_double("Scene", "gas_radius") * R200;
@@ -77,17 +75,7 @@ InitialConditions generate_cooling_halo(const SceneParameters& p) {
   }
   if (points.size() < 64) throw InputError("Scene:particles: fewer than 64 points in the sphere");
 
-  // The pressure at every particle's radius, integrated once over the sorted radii.
-  std::vector<std::size_t> order(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return radius[a] < radius[b] || (radius[a] == radius[b] && a < b);
-  });
-  std::vector<double> sorted(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = radius[order[k]];
-  const std::vector<double> P_sorted = halo.pressure(sorted);
-  std::vector<double> pressure(points.size());
-  for (std::size_t k = 0; k < order.size(); ++k) pressure[order[k]] = P_sorted[k];
+  const std::vector<double> pressure = halo.pressure(radius);
 
   // v_0 from the spin of the gas inside R_200: J = m v_0 sum R^2 / r there.
   const double mass = M_gas / static_cast<double>(points.size());

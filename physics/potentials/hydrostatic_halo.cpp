@@ -1,7 +1,9 @@
 #include "potentials/hydrostatic_halo.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 
 #include "cosmology/quadrature.hpp"
@@ -52,14 +54,21 @@ double HydrostaticGasHalo::gravity(double r) const {
 std::vector<double> HydrostaticGasHalo::pressure(const std::vector<double>& radii) const {
   std::vector<double> P(radii.size());
   if (radii.empty()) return P;
+  // Ascending radii; ties in index order, so the sums do not depend on the sort.
+  std::vector<std::size_t> order(radii.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return radii[a] < radii[b] || (radii[a] == radii[b] && a < b);
+  });
   cosmology::use_gsl_status_codes();
   cosmology::Quadrature quad("the hydrostatic pressure of the gas halo", 1e-10);
   const auto weight = [&](double r) { return density(r) * gravity(r); };
-  double sum = quad.to_infinity(weight, radii.back());
-  P.back() = sum;
-  for (std::size_t k = radii.size() - 1; k-- > 0;) {
-    if (radii[k] < radii[k + 1]) sum += quad.smooth(weight, radii[k], radii[k + 1]);
-    P[k] = sum;
+  double sum = quad.to_infinity(weight, radii[order.back()]);
+  P[order.back()] = sum;
+  for (std::size_t k = order.size() - 1; k-- > 0;) {
+    const double lo = radii[order[k]], hi = radii[order[k + 1]];
+    if (lo < hi) sum += quad.smooth(weight, lo, hi);
+    P[order[k]] = sum;
   }
   return P;
 }

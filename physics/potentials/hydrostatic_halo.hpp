@@ -36,9 +36,10 @@ class HydrostaticGasHalo {
   double enclosed_mass(double r) const;
   // The radius holding gas mass M (the inverse of enclosed_mass, by bisection).
   double radius_enclosing(double M) const;
-  // P at each of the given radii (ascending): the quadrature of rho_g |g| from each radius to
-  // the next, and from the largest to infinity (GSL QAG/QAGIU, relative accuracy 1e-10).
-  std::vector<double> pressure(const std::vector<double>& ascending_radii) const;
+  // P at each of the given radii (any order): the quadrature of rho_g |g| from each radius to
+  // the next larger one, and from the largest to infinity (GSL QAG/QAGIU, relative accuracy
+  // 1e-10), summed outside in, so N radii cost N short integrals.
+  std::vector<double> pressure(const std::vector<double>& radii) const;
   // |g(r)|: the potential's acceleration, softened as the run's.
   double gravity(double r) const;
 

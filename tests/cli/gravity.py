@@ -67,6 +67,7 @@ def write_ic(path):
 
 
 def params(folder, gravity=True, periodic=False, extra="", time_end=0.6, time_bins=None):
+    bins = f"  time_bins: {time_bins}\n" if time_bins else ""
     grav = f"""Gravity:
   eta: 0.025
   MAC: adaptive
@@ -80,7 +81,7 @@ def params(folder, gravity=True, periodic=False, extra="", time_end=0.6, time_bi
 TimeIntegration:
   time_end: {time_end}
   dt_max: 0.01
-{f"  time_bins: {time_bins}" + chr(10) if time_bins else ""}Snapshots:
+{bins}Snapshots:
   basename: snap
   delta_time: 0.3
   subdir: output
